@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controller/citation/citation_controllers.hpp"
+#include "controller/citation/pitch_rate_indi.hpp"
 #include "controller/linear_indi.hpp"
 #include "controller/missile/missile_rate_control.hpp"
 
@@ -36,6 +37,12 @@ const std::vector<TypeEntry>& types() {
                        return citation::make_citation_controller(type, block, context);
                      }});
     }
+    out.push_back(
+        {"citation", "pitch_rate_indi",
+         [](const config::ParamReader& block) { citation::load_pitch_rate_indi_params(block); },
+         [](const config::ParamReader& block, const ControllerContext& context) {
+           return citation::make_pitch_rate_indi(block, context);
+         }});
     for (const auto& type : missile_controller_types()) {
       out.push_back({"missile", type,
                      [type](const config::ParamReader& block) {

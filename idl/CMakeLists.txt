@@ -2,6 +2,8 @@
 set(INDISIM_IDL_TYPES
   ActuatorCommand
   ComponentStatus
+  LaneRequest
+  LaneState
   MeasurementFrame
   RunControl
   RunSummary
@@ -9,6 +11,7 @@ set(INDISIM_IDL_TYPES
   SwapDecision
   SwapRequest
   TruthFrame
+  WorkerOffer
 )
 set(generated_dir ${CMAKE_BINARY_DIR}/generated/idl)
 file(MAKE_DIRECTORY ${generated_dir})

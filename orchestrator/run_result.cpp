@@ -98,6 +98,7 @@ std::string RunResult::to_json() const {
   out += "  \"crashed\": " + std::string(crashed ? "true" : "false") + ",\n";
   out += "  \"crash_reason\": " + json_string(crash_reason) + ",\n";
   out += "  \"max_abs\": " + pairs(max_abs) + ",\n";
+  out += "  \"controller\": " + pairs(controller) + ",\n";
   out += "  \"swaps\": [";
   for (std::size_t i = 0; i < swaps.size(); ++i) {
     out += (i ? ", " : " ") + std::string("{ \"t\": ") + json_number(swaps[i].t_s) +

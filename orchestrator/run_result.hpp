@@ -3,7 +3,9 @@
 // rms.<sig> = sqrt(mean over the rows flown of (ref − truth)²) for every signal with a reference;
 // rms.total = sum of rms over the scenario's score signals (score.signals, default: every
 // referenced signal; seed 000: phi + theta + beta in rad; the linear system: the sum over its
-// states); max_abs.<sig> = max over the rows flown of |truth| for every truth signal.
+// states); max_abs.<sig> = max over the rows flown of |truth| for every truth signal;
+// controller.<name>_<unit> = the final diagnostic outputs of the controller in charge (an addition
+// to DESIGN.md's "at least" fields, e.g. "controller": { "rate_lag_samples": 9 }).
 #pragma once
 
 #include <cmath>
@@ -67,6 +69,9 @@ struct RunResult {
   std::string crash_reason;
   std::vector<std::pair<std::string, double>> rms;      // signal -> rms, then "total"
   std::vector<std::pair<std::string, double>> max_abs;  // signal -> max |truth|
+  // The diagnostic outputs (controller/controller.hpp) of the controller in charge at the last row
+  // written, "<name>_<unit>" -> value in that unit; empty when it declares none.
+  std::vector<std::pair<std::string, double>> controller;
   std::vector<SwapRecord> swaps;
   std::vector<JoinRecord> joins;                      // controllers hot-plugged mid-run
   std::map<std::string, std::string> standbys;        // standby -> "shadowing" | "not ready" ...

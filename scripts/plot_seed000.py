@@ -1,32 +1,36 @@
 #!/usr/bin/python3
 """Figures and tables of the seed 000 study from the results of scripts/study_seed000.py.
 
-Reads OUT/seed000_*/results.csv (the DESIGN.md results.csv of each batch file) and writes
+Reads OUT/seed000_*/results.csv (the DESIGN.md results.csv `indisim batch` writes for each batch
+file) and, for Fig. 9, the run_diagnostics table of OUT/seed000_delay_maps_asdf/results.sqlite (each
+run's final controller diagnostic outputs, summary.json "controller"), and writes
   docs/studies/seed000/fig7_pch_rwp.png      rms.total over actuator x rate delay, INDI with PCH and
                                              the PH-LAB phenomena (seed 000 Fig. 7)
   docs/studies/seed000/fig8_boundaries.png   the rms.total = 0.2 boundaries with/without PCH and
                                              phenomena, and the four maps behind them (Fig. 8)
+  docs/studies/seed000/fig9_identification_error.png
+                                             final identified minus true delay mismatch (control
+                                             periods) of INDI with PCH and ASDF (Fig. 9)
   docs/studies/seed000/fig10_asdf.png        the same with ASDF delay identification (Fig. 10)
 and the Tables 3, 4 and 5 in markdown (ours beside the paper's, relative change against each
 baseline) between the `<!-- tables:begin -->` and `<!-- tables:end -->` lines of
-docs/studies/seed000.md (also printed). Fig. 9 (final identification error) needs the identified
-delay, which no run output carries yet (see docs/studies/seed000.md).
+docs/studies/seed000.md (also printed), and the Fig. 9 error statistics (printed).
 
-Usage: /usr/bin/python3 scripts/plot_seed000.py OUT     (matplotlib; the pyenv python has none)
+Usage: /usr/bin/python3 scripts/plot_seed000.py OUT     (matplotlib and PyYAML; the pyenv python
+has neither)
 """
 
 import csv
 import math
 import pathlib
+import sqlite3
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from study_seed000 import FlowParser  # noqa: E402  (the same YAML flow reader as the driver)
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 FIGURES = REPO / "docs" / "studies" / "seed000"
@@ -35,6 +39,7 @@ BOUNDARY = 0.2  # seed 000 section VI.A: the RMS at which oscillatory behaviour 
 # gets the boundary at the same relative level, 1.05 x its controller's rms without delays and
 # phenomena (the map cell at 0 ms, 0 ms of the ideal-sensor map).
 RELATIVE_BOUNDARY = 1.05
+CONTROL_PERIOD_S = 0.01  # the scenario's 100 Hz: the unit of rate_lag_samples
 
 GROUPS = [("Combined", None), ("p, q, r", {"p", "q", "r"}), ("V", {"V"}),
           ("δa, δe, δr", {"delta_a", "delta_e", "delta_r"}), ("φ, θ", {"phi", "theta"}),
@@ -61,15 +66,24 @@ PAPER = {
 
 
 def flow(text):
-    return FlowParser(text).value("")
+    """A varied value of results.csv: the YAML flow text of the batch file's value."""
+    return yaml.safe_load(text)
 
 
 def read_results(out, stem):
+    """The rows of OUT/stem/results.csv, each with "rms" (NaN unless completed) and "diagnostics"
+    (the run_diagnostics rows of its results.sqlite: name -> value)."""
     with open(out / stem / "results.csv", newline="") as stream:
         rows = list(csv.DictReader(stream))
+    diagnostics = {}
+    with sqlite3.connect(f"file:{out / stem / 'results.sqlite'}?mode=ro", uri=True) as store:
+        for run_id, name, value in store.execute(
+                "SELECT run_id, name, value FROM run_diagnostics ORDER BY run_id, position"):
+            diagnostics.setdefault(run_id, {})[name] = value
     for row in rows:
-        row["rms"] = float(row["rms.total"]) if row["status"] == "completed" and row["rms.total"] \
-            else math.nan
+        completed = row["status"] == "completed"
+        row["rms"] = float(row["rms.total"]) if completed and row["rms.total"] else math.nan
+        row["diagnostics"] = diagnostics.get(int(row["run_id"]), {}) if completed else {}
     return rows
 
 
@@ -139,9 +153,10 @@ def markdown_tables(out):
     return "\n".join(lines)
 
 
-def delay_maps(out):
-    """{(controller label, profile): (actuator delays, rate delays, rms grid)}."""
-    rows = read_results(out, "seed000_delay_maps")
+def delay_maps(out, value=lambda row: row["rms"]):
+    """{(controller label, profile): (actuator delays, rate delays, grid of value(row))}, each grid
+    row one rate delay."""
+    rows = read_results(out, "seed000_delay_maps") + read_results(out, "seed000_delay_maps_asdf")
     maps = {}
     for row in rows:
         controller = flow(row["controller"])
@@ -149,13 +164,25 @@ def delay_maps(out):
                  else "PCH + ASDF" if controller["sync"]["mode"] == "asdf" else "PCH")
         sensors = flow(row["sensors"])
         key = (label, row["sensors.profile"])
-        maps.setdefault(key, {})[(sensors["delta_a"]["delay_s"], sensors["p"]["delay_s"])] = row["rms"]
+        delays = (sensors["delta_a"]["delay_s"], sensors["p"]["delay_s"])
+        maps.setdefault(key, {})[delays] = value(row)
     result = {}
     for key, points in maps.items():
         actuator = sorted({a for a, _ in points})
         rate = sorted({r for _, r in points})
         result[key] = (actuator, rate, [[points[(a, r)] for a in actuator] for r in rate])
     return result
+
+
+def identification_error(row):
+    """Final identified minus true delay mismatch (control periods) of one run: rate_lag_samples
+    against (rate delay - actuator delay) / T; positive: a surplus of actuator delay added (seed
+    000 Fig. 9's sign). NaN for a run that did not complete."""
+    if "rate_lag_samples" not in row["diagnostics"]:
+        return math.nan
+    sensors = flow(row["sensors"])
+    true_mismatch = (sensors["p"]["delay_s"] - sensors["delta_a"]["delay_s"]) / CONTROL_PERIOD_S
+    return row["diagnostics"]["rate_lag_samples"] - true_mismatch
 
 
 def to_ms(values):
@@ -220,6 +247,49 @@ def figures(out):
                         level("PCH + ASDF"))
     figure.colorbar(image, ax=axes, label="rms.total (rad)")
     figure.savefig(FIGURES / "fig10_asdf.png", dpi=110)
+    plt.close(figure)
+
+    errors = delay_maps(out, identification_error)
+    figure, axes = plt.subplots(1, 2, figsize=(12, 5.2), constrained_layout=True)
+    figure.suptitle("Final delay identification error after 40 s, INDI with PCH and ASDF (Fig. 9):"
+                    " identified - true mismatch, control periods of 10 ms", fontsize=10)
+    for panel, profile in zip(axes, ["phlab", "ideal"]):
+        actuator, rate, grid = errors[("PCH + ASDF", profile)]
+        image = panel.pcolormesh(to_ms(actuator), to_ms(rate), grid, shading="nearest",
+                                 cmap="RdBu_r", vmin=-6, vmax=6)
+        for i, r in enumerate(rate):
+            for j, a in enumerate(actuator):
+                if not math.isnan(grid[i][j]):
+                    # round() + 0.0: no "-0.0" for a float residue of an exact zero.
+                    panel.text(1000 * a, 1000 * r, f"{round(grid[i][j], 6) + 0.0:+.1f}",
+                               ha="center", va="center",
+                               fontsize=5.5, color="white" if abs(grid[i][j]) > 4 else "black")
+        panel.plot([0, 250], [0, 250], "k:", linewidth=0.8)
+        panel.set_title(profile_name[profile], fontsize=9)
+        panel.set_xlabel("actuator measurement delay (ms)")
+        panel.set_ylabel("angular rate measurement delay (ms)")
+    figure.colorbar(image, ax=axes, label="identified - true mismatch (periods; + = surplus "
+                                          "actuator delay added)")
+    figure.savefig(FIGURES / "fig9_identification_error.png", dpi=110)
+    plt.close(figure)
+    return errors
+
+
+def error_statistics(errors):
+    """Markdown lines: range and spread of the Fig. 9 error per profile."""
+    lines = []
+    for profile in ["phlab", "ideal"]:
+        actuator, rate, grid = errors[("PCH + ASDF", profile)]
+        cells = [(grid[i][j], a, r) for i, r in enumerate(rate) for j, a in enumerate(actuator)]
+        values = [e for e, _, _ in cells if not math.isnan(e)]
+        within = [e for e, a, r in cells if not math.isnan(e) and a + r <= 0.2 + 1e-9]
+        lines.append(
+            f"- {profile}: {len(values)} of {len(cells)} cells completed; error from "
+            f"{min(values):+.1f} to {max(values):+.1f} periods, |error| <= 1.5 in "
+            f"{sum(abs(e) <= 1.5 for e in values)}, -1 to +3 (the paper's -10 to 30 ms) in "
+            f"{sum(-1 - 1e-9 <= e <= 3 + 1e-9 for e in values)}; up to 200 ms total delay: "
+            f"{min(within):+.1f} to {max(within):+.1f}")
+    return lines
 
 
 def main():
@@ -233,7 +303,8 @@ def main():
         if begin in text and end in text:
             head, rest = text.split(begin, 1)
             document.write_text(head + begin + "\n" + tables + "\n" + end + rest.split(end, 1)[1])
-    figures(out)
+    errors = figures(out)
+    print("\n".join(error_statistics(errors)))
 
 
 if __name__ == "__main__":

@@ -3,6 +3,9 @@
 
 Usage: plot_stability.py CSV PNG [--title TITLE]
 
+Also the figures of seed 003 section V on the Citation (plot_seed003_fig7, plot_seed003_fig8),
+called by scripts/study_stability.py with the runs it flew.
+
 A map CSV (columns: <x key>,<y key>,spectral_radius,stable) becomes a stable/unstable region plot
 with the spectral-radius-one contour, like seed 000 Figs. 2-4. A curve CSV (first column the
 abscissa, the others series) becomes a line plot, like seed 003 Figs. 4 and 5; series named
@@ -89,6 +92,141 @@ def plot_curves(header, columns, axes):
     axes.set_ylabel("lower bound on lambda [-]")
     axes.grid(True, alpha=0.3)
     axes.legend(fontsize=8)
+
+
+DEGREE = math.pi / 180.0
+
+
+def plot_seed003_fig7(runs, scan, bounds, path):
+    """runs: lambda -> run (ideal actuators, K_p = 1); scan: (K_p, lambda) -> stable; bounds:
+    K_p -> exact sampled boundary. Panels: (a) elevator, (b) q, one colour per lambda (the paper
+    switches lambda inside one run; here each lambda is its own run from trim), (c) the scan."""
+    figure, axes = plt.subplots(3, 1, figsize=(7.6, 9.0))
+    for (lam, run), shade in zip(sorted(runs.items()), ["#b71c1c", "#ef6c00", "#1b5e20"]):
+        verdict = "stable" if run["stable"] else "unstable"
+        label = f"lambda_2 = {lam}: {verdict}, rms q {run['rms_q']:.3g} rad/s"
+        axes[0].plot(run["t"], [v / DEGREE for v in run["delta_e"]], color=shade, linewidth=0.6,
+                     label=label)
+        axes[1].plot(run["t"], run["q"], color=shade, linewidth=0.6, label=label)
+    reference = next(iter(runs.values()))
+    axes[1].plot(reference["t"], reference["q_ref"], "k--", linewidth=0.8, label="q_ref")
+    axes[0].set_ylabel("delta_e [deg]")
+    axes[1].set_ylabel("q [rad/s]")
+    axes[1].set_ylim(-0.3, 0.3)
+    axes[1].set_xlabel("t [s]")
+    axes[0].set_title("seed 003 Fig. 7 on the Citation: no actuator dynamics, K_p = 1, T = 10 ms",
+                      fontsize=9)
+    for panel in axes[:2]:
+        panel.legend(fontsize=7, loc="upper right")
+    for row, (k_p, boundary) in enumerate(sorted(bounds.items())):
+        for (gain, lam), stable in sorted(scan.items()):
+            if gain != k_p:
+                continue
+            axes[2].plot(lam, row, "o" if stable else "x", color="#1b5e20" if stable else "#b71c1c",
+                         markersize=6)
+        axes[2].plot([boundary, boundary], [row - 0.3, row + 0.3], color="black", linewidth=1.5)
+        axes[2].text(boundary, row + 0.33, f"sampled 0.5 + K_p T/4 = {boundary:.4f}", fontsize=7,
+                     ha="center")
+    axes[2].axvline(0.5, color="#1565c0", linestyle="--", linewidth=1,
+                    label="Prop. 2 (continuous delay): 0.5")
+    axes[2].set_yticks(range(len(bounds)))
+    axes[2].set_yticklabels([f"K_p = {k:g}" for k in sorted(bounds)])
+    axes[2].set_ylim(-0.6, len(bounds) - 0.3)
+    axes[2].set_xlabel("lambda_2 = G_hat / G [-]   (o stable, x unstable in co-simulation, 16 s)")
+    axes[2].legend(fontsize=7, loc="lower right")
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def ramp_lambda(ramp, t):
+    if t >= ramp["end_s"]:
+        return ramp["to"]
+    if t <= ramp["start_s"]:
+        return ramp["from"]
+    return ramp["from"] + (ramp["to"] - ramp["from"]) * (t - ramp["start_s"]) / (
+        ramp["end_s"] - ramp["start_s"])
+
+
+def oscillation_death(run, threshold, window_s=0.5, settle_s=2.0):
+    """End of the last `window_s` window, outside the `settle_s` after each reference edge, in which
+    max |second difference of delta_e_cmd| >= threshold: where the limit cycle stops (the edges
+    excite short transients that a stable loop damps within settle_s)."""
+    t, command, q_ref = run["t"], run["delta_e_cmd"], run["q_ref"]
+    edges = [t[k] for k in range(1, len(t)) if q_ref[k] != q_ref[k - 1]]
+    period = t[1] - t[0]
+    per_window = int(round(window_s / period))
+    last_end = 0.0
+    for start in range(2, len(t) - per_window, per_window):
+        begin, end = t[start], t[start] + window_s
+        if any(edge <= end and begin < edge + settle_s for edge in edges):
+            continue
+        chatter = max(abs(command[k] - 2 * command[k - 1] + command[k - 2])
+                      for k in range(start, start + per_window))
+        if chatter >= threshold:
+            last_end = end
+    return last_end
+
+
+def plot_seed003_fig8(ramp_run, ramp, scan, constant_runs, lambda_c, sampled, path,
+                      threshold=0.01):
+    """(a) lambda(t) of the ramp with both bounds, (b) elevator, (c) q of the ramp run, (d) the
+    constant-lambda scan, (e) q for lambda 0.4, 1, 2 over one doublet (Fig. 8d). Returns
+    (t, lambda) where the ramp run's oscillation dies."""
+    t = ramp_run["t"]
+    lambdas = [ramp_lambda(ramp, v) for v in t]
+    death_t = oscillation_death(ramp_run, threshold)
+    death = (death_t, ramp_lambda(ramp, death_t))
+    figure, axes = plt.subplots(5, 1, figsize=(7.6, 13.0))
+    axes[0].plot(t, lambdas, color="black", linewidth=1, label="lambda_2(t) (G_hat_scale_ramp)")
+    axes[0].axhline(lambda_c, color="#1565c0", linestyle="--", linewidth=1,
+                    label=f"lambda_c* (continuous delay, eq. 47 corrected) = {lambda_c:.4f}")
+    axes[0].axhline(sampled, color="#2e7d32", linestyle="-.", linewidth=1,
+                    label=f"exact sampled-data bound = {sampled:.4f}")
+    axes[0].set_ylabel("lambda_2 [-]")
+    axes[0].set_title("seed 003 Fig. 8 on the Citation: tau_a = 0.08 s, K_p = 10, T = 10 ms",
+                      fontsize=9)
+    axes[1].plot(t, [v / DEGREE for v in ramp_run["delta_e_cmd"]], color="#9e9e9e", linewidth=0.4,
+                 label="delta_e command (clipped to +-30 deg by the plant)")
+    axes[1].plot(t, [v / DEGREE for v in ramp_run["delta_e"]], color="#b71c1c", linewidth=0.6,
+                 label="delta_e")
+    axes[1].set_ylim(-40, 40)
+    axes[1].set_ylabel("delta_e [deg]")
+    axes[2].plot(t, ramp_run["q"], color="#b71c1c", linewidth=0.6, label="q")
+    axes[2].plot(t, ramp_run["q_ref"], "k--", linewidth=0.8, label="q_ref")
+    axes[2].set_ylabel("q [rad/s]")
+    axes[2].set_xlabel("t [s]")
+    for panel in axes[:3]:
+        panel.axvline(death[0], color="#2e7d32", linewidth=0.8)
+        panel.legend(fontsize=7, loc="upper right")
+    axes[2].text(death[0], min(ramp_run["q_ref"]), f" oscillation dies: t = {death[0]:.1f} s, "
+                 f"lambda_2 = {death[1]:.4f}", fontsize=7, color="#2e7d32")
+    for lam, stable in sorted(scan.items()):
+        axes[3].plot(lam, 0, "o" if stable else "x", color="#1b5e20" if stable else "#b71c1c",
+                     markersize=6)
+    axes[3].axvline(lambda_c, color="#1565c0", linestyle="--", linewidth=1, label="lambda_c*")
+    axes[3].axvline(sampled, color="#2e7d32", linestyle="-.", linewidth=1,
+                    label="exact sampled-data bound")
+    axes[3].set_yticks([])
+    axes[3].set_xlabel("constant lambda_2 [-]   (o stable, x unstable in co-simulation, 16 s)")
+    axes[3].legend(fontsize=7)
+    for (lam, run), colour in zip(sorted(constant_runs.items()), ["#1b5e20", "#1565c0", "#b71c1c"]):
+        shown = [k for k, v in enumerate(run["t"]) if 1.5 <= v <= 8.0]
+        axes[4].plot([run["t"][k] for k in shown], [run["q"][k] for k in shown], color=colour,
+                     linewidth=0.9, label=f"lambda_2 = {lam:g}: rms q {run['rms_q']:.4g} rad/s "
+                     "(60 s)")
+    reference = next(iter(constant_runs.values()))
+    shown = [k for k, v in enumerate(reference["t"]) if 1.5 <= v <= 8.0]
+    axes[4].plot([reference["t"][k] for k in shown], [reference["q_ref"][k] for k in shown], "k--",
+                 linewidth=0.8, label="q_ref")
+    axes[4].set_xlabel("t [s]")
+    axes[4].set_ylabel("q [rad/s]")
+    axes[4].set_title("Fig. 8d: constant mismatch, first doublet", fontsize=9)
+    axes[4].legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+    return death
 
 
 def main():

@@ -223,18 +223,22 @@ def plot(fine, cells, verdicts, x_axis, y_axis, title, path):
     plt.close(figure)
 
 
-# Seed 003 section V on the linear loop (the Citation pitch-rate controller is not built yet): the
-# scenario's unit step (its reference block rejects doublet keys beside t_step_s), T = 10 ms, F = 0. Fig. 7: ideal actuator, K_x = 2, exact sampled boundary
-# 0.5 + K_x T / 4 = 0.505. Fig. 8d: tau_a = 0.08 s (K_u = 12.5), K_x = 10, lambda 0.4, 1, 2.
-STEP = ["plant.F=0", "duration_s=20"]
-SEED003 = {
-    "seed003_fig7_linear": (STEP + ["plant.actuator.model=ideal", "controller.K_x=2"],
-                            [0.49, 0.50, 0.51],
-                            "seed 003 Fig. 7 on the linear loop: ideal actuator, K_x = 2, T = 10 ms"),
-    "seed003_fig8d_linear": (STEP + ["plant.actuator.K_u=12.5", "controller.K_x=10"],
-                             [0.4, 1.0, 2.0],
-                             "seed 003 Fig. 8d on the linear loop: tau_a = 0.08 s, K_x = 10"),
-}
+# Seed 003 section V on the Citation pitch-rate loop (config/scenarios/citation_pitch_rate.yaml:
+# T = 10 ms, tau_a = 0.08 s unless ideal, +-30 deg, K_p = 10 unless set, q doublets every 10 s).
+# Criterion, as tests/reference/citation_pitch_rate_test.cpp: unstable iff crashed or the elevator
+# command still chatters 4 to 6 s after the first doublet, max |second difference of delta_e_cmd|
+# over t in [10, 12) s >= 0.01 rad (an unstable loop is then in its saturated limit cycle, about
+# 1 rad per step; a stable one has decayed to about 1e-7).
+PITCH = os.path.join(REPO, "config", "scenarios", "citation_pitch_rate.yaml")
+CHATTER_THRESHOLD = 0.01  # rad
+IDEAL = ["plant.actuators.model=ideal"]
+FIG7_LAMBDAS = [0.49, 0.50, 0.51]
+FIG7_GAINS = {1.0: [0.490, 0.495, 0.500, 0.5025, 0.505, 0.510, 0.515],
+              10.0: [0.500, 0.510, 0.515, 0.520, 0.525, 0.530, 0.535, 0.540]}
+FIG8_RAMP = {"from": 0.05, "to": 0.09, "start_s": 0, "end_s": 60}
+FIG8_SCAN = [0.056, 0.058, 0.060, 0.062, 0.063, 0.064, 0.065, 0.066, 0.068, 0.070, 0.072, 0.074,
+             0.076]
+FIG8D_LAMBDAS = [0.4, 1.0, 2.0]
 
 
 def read_columns(trace_path, names):
@@ -245,34 +249,106 @@ def read_columns(trace_path, names):
         return list(zip(*[[float(row[i]) for i in indices] for row in reader if row]))
 
 
+def fly_pitch(indisim, scratch, name, assignments):
+    """One in-process run of the pitch-rate scenario; returns its trace columns and verdict."""
+    out = os.path.join(scratch, name)
+    command = [indisim, "run", PITCH, "--mode", "inprocess", "--out", out]
+    # The wall-clock failure detection (no number depends on it) widened, as these runs share the
+    # cores with builds and batches: at a load of 20 a 2.5 s heartbeat is missed.
+    for item in assignments + [f"timeouts.{key}=30" for key in ("heartbeat_s", "step_s")]:
+        command += ["--set", item]
+    run_with_retry(command, attempts=5)
+    t, q, q_ref, elevator, command_e = read_columns(
+        os.path.join(out, "trace.csv"),
+        ["t", "q_rad_s", "q_ref_rad_s", "delta_e_rad", "delta_e_cmd_rad"])
+    chatter = max(abs(command_e[k] - 2 * command_e[k - 1] + command_e[k - 2])
+                  for k in range(2, len(t)) if 10.0 <= t[k] < 12.0)
+    crashed = crashed_flag(os.path.join(out, "summary.json"))
+    rms = math.sqrt(sum((r - v) ** 2 for r, v in zip(q_ref, q)) / len(q))
+    return {"t": t, "q": q, "q_ref": q_ref, "delta_e": elevator, "delta_e_cmd": command_e,
+            "chatter": chatter, "crashed": crashed, "rms_q": rms,
+            "stable": not crashed and chatter < CHATTER_THRESHOLD}
+
+
+def margin_value(indisim, key, arguments):
+    result = subprocess.run([indisim, "analyze", "margin"] + arguments, check=True,
+                            capture_output=True, text=True)
+    for line in result.stdout.splitlines():
+        name, _, value = line.partition(":")
+        if name.strip() == key:
+            return float(value)
+    raise RuntimeError(f"indisim analyze margin printed no {key}")
+
+
+def sampled_actuator_bound(indisim, scratch, tau_a, k_p, period):
+    """The exact sampled-data bound with a first-order actuator (F = 0), docs/analysis.md section 5:
+    column lambda_sampled_kp=K of `analyze curves --figure closed-loop` at tau = T (its last row)."""
+    path = os.path.join(scratch, "closed_loop.csv")
+    subprocess.run([indisim, "analyze", "curves", "--figure", "closed-loop", "--tau-a", repr(tau_a),
+                    "--k-p", repr(k_p), "--tau-max", repr(period), "--points", "11", "--out", path,
+                    "--no-plot"], check=True, stdout=subprocess.DEVNULL)
+    with open(path, newline="") as handle:
+        rows = list(csv.reader(handle))
+    column = next(i for i, name in enumerate(rows[0]) if name.startswith("lambda_sampled"))
+    return float(rows[-1][column])
+
+
 def seed003_runs(indisim, out):
-    for name, (fixed, lambdas, title) in SEED003.items():
-        figure, axes = plt.subplots(figsize=(7.2, 4.2))
-        with tempfile.TemporaryDirectory(prefix="indisim-study-") as scratch:
-            reference = None
+    """Figs. 7 and 8 of seed 003 on the Citation; PNGs, CSVs of the scans and seed003.csv."""
+    import plot_stability  # scripts/ is on sys.path: this script's own folder
+    period, tau_a = 0.01, 0.08
+    lines = [("case", "lambda", "K_p", "stable", "chatter_rad", "rms_q_rad_s", "crashed")]
+    with tempfile.TemporaryDirectory(prefix="indisim-study-") as scratch:
+        bounds = {k_p: margin_value(indisim, "lambda_sampled_ideal",
+                                    ["--beta", "0", "--tau", repr(period), "--k-p", repr(k_p)])
+                  for k_p in FIG7_GAINS}
+        lambda_c = margin_value(indisim, "lambda_c_star", ["--beta", "0", "--tau", repr(period),
+                                                          "--k-p", "10", "--tau-a", repr(tau_a)])
+        sampled = sampled_actuator_bound(indisim, scratch, tau_a, 10.0, period)
+        print(f"bounds: sampled ideal {bounds}, lambda_c* {lambda_c:.4f}, sampled tau_a "
+              f"{sampled:.4f}", flush=True)
+
+        fig7 = {}
+        for lam in FIG7_LAMBDAS:
+            run = fly_pitch(indisim, scratch, f"fig7_{lam}",
+                            IDEAL + ["controller.K_p=1", f"controller.G_hat_scale={lam!r}"])
+            fig7[lam] = run
+            lines.append(("fig7", lam, 1.0, int(run["stable"]), run["chatter"], run["rms_q"],
+                          int(run["crashed"])))
+        scan7 = {}
+        for k_p, lambdas in FIG7_GAINS.items():
             for lam in lambdas:
-                run = os.path.join(scratch, f"lambda{lam}")
-                command = [indisim, "run", SCENARIO, "--mode", "inprocess", "--out", run]
-                for item in fixed + [f"controller.G_hat_scale={lam!r}"]:
-                    command += ["--set", item]
-                run_with_retry(command)
-                t, x, x_ref = read_columns(os.path.join(run, "trace.csv"), ["t", "x", "x_ref"])
-                errors = [r - v for r, v in zip(x_ref, x)]
-                stable = classify(errors, crashed_flag(os.path.join(run, "summary.json")))
-                rms = math.sqrt(sum(e * e for e in errors) / len(errors))
-                label = f"lambda = {lam}: {'stable' if stable else 'unstable'}, rms {rms:.4g}"
-                print(f"{name}: {label}", flush=True)
-                axes.plot(t, x, label=label, linewidth=1)
-                reference = (t, x_ref)
-            axes.plot(*reference, "k--", linewidth=0.8, label="reference")
-        axes.set_ylim(-3, 3)
-        axes.set_xlabel("t [s]")
-        axes.set_ylabel("x")
-        axes.set_title(title, fontsize=9)
-        axes.legend(fontsize=8)
-        figure.tight_layout()
-        figure.savefig(os.path.join(out, f"{name}.png"), dpi=110)
-        plt.close(figure)
+                run = fly_pitch(indisim, scratch, "scan7", IDEAL + [
+                    "duration_s=16", f"controller.K_p={k_p!r}", f"controller.G_hat_scale={lam!r}"])
+                scan7[(k_p, lam)] = run["stable"]
+                lines.append(("fig7_scan", lam, k_p, int(run["stable"]), run["chatter"],
+                              run["rms_q"], int(run["crashed"])))
+        plot_stability.plot_seed003_fig7(fig7, scan7, bounds, os.path.join(out, "seed003_fig7.png"))
+
+        ramp = "{" + ", ".join(f"{k}: {v}" for k, v in FIG8_RAMP.items()) + "}"
+        fig8 = fly_pitch(indisim, scratch, "fig8_ramp", [f"controller.G_hat_scale_ramp={ramp}"])
+        scan8 = {}
+        for lam in FIG8_SCAN:
+            run = fly_pitch(indisim, scratch, "scan8",
+                            ["duration_s=16", f"controller.G_hat_scale={lam!r}"])
+            scan8[lam] = run["stable"]
+            lines.append(("fig8_scan", lam, 10.0, int(run["stable"]), run["chatter"],
+                          run["rms_q"], int(run["crashed"])))
+        fig8d = {}
+        for lam in FIG8D_LAMBDAS:
+            run = fly_pitch(indisim, scratch, f"fig8d_{lam}", [f"controller.G_hat_scale={lam!r}"])
+            fig8d[lam] = run
+            lines.append(("fig8d", lam, 10.0, int(run["stable"]), run["chatter"], run["rms_q"],
+                          int(run["crashed"])))
+        death = plot_stability.plot_seed003_fig8(fig8, FIG8_RAMP, scan8, fig8d, lambda_c, sampled,
+                                                 os.path.join(out, "seed003_fig8.png"))
+        lines.append(("fig8_ramp_oscillation_dies", death[1], 10.0, "", death[0], "", ""))
+        print(f"fig8 ramp: the oscillation dies at t = {death[0]:.2f} s, lambda = "
+              f"{death[1]:.4f}", flush=True)
+    with open(os.path.join(out, "seed003.csv"), "w", newline="") as handle:
+        csv.writer(handle).writerows(lines)
+    for line in lines[1:]:
+        print(",".join(str(v) for v in line), flush=True)
 
 
 def main():
@@ -284,7 +360,7 @@ def main():
     parser.add_argument("--maps", default=",".join(MAPS),
                         help="comma-separated subset of maps (empty: none)")
     parser.add_argument("--seed003", action="store_true",
-                        help="also the seed 003 section V runs on the linear loop")
+                        help="also seed 003 section V (Figs. 7, 8) on the Citation pitch-rate loop")
     parser.add_argument("--runner", choices=["run", "batch"], default="run")
     parser.add_argument("--trace-pattern", default="traces/{run_id}/trace.csv",
                         help="batch runner: trace path below the batch DIR")

@@ -33,7 +33,17 @@ void Dispatcher::stop() {
 
 void Dispatcher::drain_local() {
   auto& queue = this_thread_queue.pending;
-  for (std::size_t i = 0; i < queue.size(); ++i) queue[i]->process();
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    queue[i]->process();
+    // Only the dedicated thread drains a dedicated dispatcher, so this takes work posted from
+    // other threads into the chain instead of leaving it until the chain ends.
+    if (mode_ == Mode::dedicated_thread && shared_waiting_.load(std::memory_order_acquire)) {
+      std::lock_guard lock(mutex_);
+      queue.insert(queue.end(), shared_queue_.begin(), shared_queue_.end());
+      shared_queue_.clear();
+      shared_waiting_.store(false, std::memory_order_release);
+    }
+  }
   queue.clear();
 }
 
@@ -47,6 +57,7 @@ void Dispatcher::post(DispatchTarget* target) {
       std::lock_guard lock(mutex_);
       if (stopping_) return;  // after stop() nothing runs: the targets may be about to be destroyed
       shared_queue_.push_back(target);
+      shared_waiting_.store(true, std::memory_order_release);
     }
     wake_.notify_one();
     return;
@@ -70,6 +81,7 @@ void Dispatcher::run_thread() {
     if (shared_queue_.empty()) break;
     DispatchTarget* target = shared_queue_.front();
     shared_queue_.pop_front();
+    shared_waiting_.store(!shared_queue_.empty(), std::memory_order_release);
     lock.unlock();
     target->process();
     drain_local();

@@ -33,11 +33,13 @@ StatusReporter::StatusReporter(Participant& participant, std::string component_n
       writer_(participant, participant.topic<ComponentStatusPubSubType>(), "status"),
       tick_(std::move(tick)) {
   thread_ = std::thread([this] { heartbeat_loop(); });
+  if (tick_) tick_thread_ = std::thread([this] { tick_loop(); });
 }
 
 StatusReporter::~StatusReporter() {
   stopping_ = true;
   thread_.join();
+  if (tick_thread_.joinable()) tick_thread_.join();
 }
 
 void StatusReporter::publish_locked(ComponentStatus& status) {
@@ -80,12 +82,19 @@ void StatusReporter::forget(const RunKey& key) {
   statuses_.erase(key);
 }
 
+void StatusReporter::tick_loop() {
+  using namespace std::chrono_literals;
+  while (!stopping_) {
+    std::this_thread::sleep_for(50ms);
+    tick_();
+  }
+}
+
 void StatusReporter::heartbeat_loop() {
   using namespace std::chrono_literals;
   int ticks = 0;
   while (!stopping_) {
     std::this_thread::sleep_for(50ms);
-    if (tick_) tick_();
     if (++ticks % 5 != 0) continue;
     std::lock_guard lock(mutex_);
     for (auto& [key, status] : statuses_) {

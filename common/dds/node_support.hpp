@@ -59,9 +59,12 @@ struct LockstepCounters {
 };
 
 /// Publishes the component's status per run, immediately on change and as a heartbeat every 250 ms.
+/// The heartbeat has a thread of its own that takes no lock but the reporter's: a component busy
+/// for long inside a step (holding its node's lock) still answers, so only a real hang goes silent.
 class StatusReporter {
  public:
-  /// `tick` runs every 50 ms on the heartbeat thread, e.g. to check readiness (may be empty).
+  /// `tick` runs every 50 ms on a second thread, e.g. to check readiness (may be empty); it may
+  /// block on the node's lock without delaying the heartbeat.
   StatusReporter(Participant& participant, std::string component_name,
                  std::function<void()> tick = {});
   ~StatusReporter();
@@ -77,6 +80,7 @@ class StatusReporter {
  private:
   void publish_locked(ComponentStatus& status);
   void heartbeat_loop();
+  void tick_loop();
 
   std::string component_name_;
   Writer<ComponentStatus> writer_;
@@ -85,6 +89,7 @@ class StatusReporter {
   std::function<void()> tick_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
+  std::thread tick_thread_;
 };
 
 }  // namespace indisim::dds

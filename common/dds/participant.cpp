@@ -1,13 +1,20 @@
 #include "common/dds/participant.hpp"
 
+#include <arpa/inet.h>
+
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <tuple>
 
 #include "common/dds/qos_profiles.hpp"
 
@@ -24,7 +31,108 @@ std::string session_partition(std::uint32_t session) {
   return buffer;
 }
 
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+bool is_ipv4(const std::string& text) {
+  in_addr address{};
+  return inet_pton(AF_INET, text.c_str(), &address) == 1;
+}
+
+Locator_t udp_locator(const std::string& address, std::uint32_t port) {
+  Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(locator, address);
+  locator.port = port;
+  return locator;
+}
+
+// Well-known metatraffic unicast port of participant `id` on `domain` (RTPS 2.2 section 9.6.1.1:
+// PB + DG * domain + d1 + PG * id with PB 7400, DG 250, d1 10, PG 2).
+std::uint32_t metatraffic_unicast_port(int domain, int id) {
+  return 7400 + 250 * static_cast<std::uint32_t>(domain) + 10 + 2 * static_cast<std::uint32_t>(id);
+}
+
+void apply_discovery(DomainParticipantQos& qos, const Discovery& discovery, int domain) {
+  auto& builtin = qos.wire_protocol().builtin;
+  if (!discovery.peers.empty()) {
+    // Metatraffic on unicast only (a UDPv4 locator without address and port: every interface, the
+    // well-known port), announced to every peer and to this host (its other processes).
+    builtin.metatrafficMulticastLocatorList.clear();
+    builtin.metatrafficUnicastLocatorList.clear();
+    Locator_t any;
+    any.kind = LOCATOR_KIND_UDPv4;
+    builtin.metatrafficUnicastLocatorList.push_back(any);
+    std::vector<std::string> hosts = discovery.peers;
+    hosts.emplace_back("127.0.0.1");
+    for (const auto& host : hosts) {
+      for (int id = 0; id < kPeerParticipantIds; ++id)
+        builtin.initialPeersList.push_back(udp_locator(host, metatraffic_unicast_port(domain, id)));
+    }
+  }
+  if (!discovery.server_address.empty()) {
+    builtin.discovery_config.discoveryProtocol =
+        eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    // Server id 0: the GUID prefix `fastdds discovery -i 0` takes.
+    eprosima::fastdds::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+    server.metatrafficUnicastLocatorList.push_back(
+        udp_locator(discovery.server_address, discovery.server_port));
+    builtin.discovery_config.m_DiscoveryServers.push_back(server);
+  }
+}
+
 }  // namespace
+
+std::vector<std::string> parse_peers(const std::string& text) {
+  std::vector<std::string> peers;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string peer = text.substr(begin, end - begin);
+    if (!is_ipv4(peer))
+      throw std::invalid_argument("'" + peer + "' is not an IPv4 address (expected IP[,IP...])");
+    peers.push_back(peer);
+    begin = end + 1;
+  }
+  return peers;
+}
+
+std::pair<std::string, std::uint16_t> parse_discovery_server(const std::string& text) {
+  const auto colon = text.rfind(':');
+  const std::string address = text.substr(0, colon);
+  if (colon == std::string::npos || !is_ipv4(address))
+    throw std::invalid_argument("'" + text + "' is not IP:PORT with an IPv4 address");
+  const std::string port = text.substr(colon + 1);
+  const bool digits =
+      !port.empty() && port.size() <= 5 &&
+      std::all_of(port.begin(), port.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  if (!digits || std::stoi(port) < 1 || std::stoi(port) > 65535)
+    throw std::invalid_argument("'" + text + "': the port must be 1..65535");
+  return {address, static_cast<std::uint16_t>(std::stoi(port))};
+}
+
+Discovery discovery_from_environment() {
+  Discovery discovery;
+  const char* peers = std::getenv(kPeersVariable);
+  const char* server = std::getenv(kDiscoveryServerVariable);
+  const bool with_peers = peers != nullptr && *peers != '\0';
+  const bool with_server = server != nullptr && *server != '\0';
+  if (with_peers && with_server) {
+    throw std::invalid_argument(std::string("set ") + kPeersVariable + " or " +
+                                kDiscoveryServerVariable + ", not both");
+  }
+  try {
+    if (with_peers) discovery.peers = parse_peers(peers);
+    if (with_server) {
+      std::tie(discovery.server_address, discovery.server_port) = parse_discovery_server(server);
+    }
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(
+        std::string(with_peers ? kPeersVariable : kDiscoveryServerVariable) + ": " + error.what());
+  }
+  return discovery;
+}
 
 void load_qos_profiles() {
   static std::once_flag once;
@@ -37,7 +145,8 @@ void load_qos_profiles() {
     ReturnCode_t result;
     if (file != nullptr && *file != '\0') {
       result = factory->load_XML_profiles_file(file);
-      if (result != ReturnCode_t::RETCODE_OK) error = std::string("cannot load QoS profiles ") + file;
+      if (result != ReturnCode_t::RETCODE_OK)
+        error = std::string("cannot load QoS profiles ") + file;
     } else {
       result = factory->load_XML_profiles_string(kQosProfilesXml, sizeof(kQosProfilesXml) - 1);
       if (result != ReturnCode_t::RETCODE_OK) error = "cannot load the built-in QoS profiles";
@@ -60,20 +169,27 @@ std::string topic_name_of(const std::string& type_name) {
   return out;
 }
 
-Participant::Participant(const ParticipantOptions& options) : local_only_(options.local_only) {
+Participant::Participant(const ParticipantOptions& options, const std::string& partition)
+    : local_only_(options.local_only) {
   load_qos_profiles();
   auto* factory = DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant_with_profile(
-      static_cast<DomainId_t>(options.domain), "indisim_participant");
+  DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("indisim_participant", qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("the QoS profiles have no participant profile indisim_participant");
+  }
+  apply_discovery(qos, discovery_from_environment(), options.domain);
+  participant_ = factory->create_participant(static_cast<DomainId_t>(options.domain), qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create the DDS participant on domain " +
                              std::to_string(options.domain));
   }
+  const std::string name = partition.empty() ? session_partition(options.session) : partition;
   PublisherQos publisher_qos = PUBLISHER_QOS_DEFAULT;
-  publisher_qos.partition().push_back(session_partition(options.session).c_str());
+  publisher_qos.partition().push_back(name.c_str());
   publisher_ = participant_->create_publisher(publisher_qos);
   SubscriberQos subscriber_qos = SUBSCRIBER_QOS_DEFAULT;
-  subscriber_qos.partition().push_back(session_partition(options.session).c_str());
+  subscriber_qos.partition().push_back(name.c_str());
   subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw std::runtime_error("cannot create the DDS publisher or subscriber");

@@ -4,6 +4,10 @@
 // up).
 //
 // Topic names are the snake_case of the IDL type name (TruthFrame -> truth_frame).
+//
+// Discovery: multicast by default; where multicast does not reach (no default route, clouds,
+// containers) initial peers or a Fast DDS Discovery Server client, chosen by the environment of the
+// process (INDISIM_DDS_PEERS, INDISIM_DISCOVERY_SERVER), so child processes inherit it.
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -20,6 +24,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/dds/dispatcher.hpp"
 
@@ -32,6 +38,30 @@ void load_qos_profiles();
 /// Snake_case topic name of an IDL type name.
 std::string topic_name_of(const std::string& type_name);
 
+/// "IP[,IP...]": the hosts whose participants this process contacts directly (unicast), with
+/// multicast discovery off.
+inline constexpr char kPeersVariable[] = "INDISIM_DDS_PEERS";
+/// "IP:PORT": the Fast DDS Discovery Server (`fastdds discovery -i 0 -l IP -p PORT`) this process
+/// discovers through, as its client.
+inline constexpr char kDiscoveryServerVariable[] = "INDISIM_DISCOVERY_SERVER";
+/// Initial peers reach the participants with ids 0 .. kPeerParticipantIds-1 of each peer host (Fast
+/// DDS numbers the participants of a host and domain from 0; a worker with L lanes has 3 L + 1).
+inline constexpr int kPeerParticipantIds = 32;
+
+struct Discovery {
+  std::vector<std::string> peers;  // IPv4 addresses; empty: no initial peers
+  std::string server_address;      // IPv4 address of the discovery server; empty: none
+  std::uint16_t server_port = 0;
+};
+
+/// Parses "IP[,IP...]" (IPv4); throws std::invalid_argument saying what is wrong.
+std::vector<std::string> parse_peers(const std::string& text);
+/// Parses "IP:PORT" (IPv4, port 1..65535); throws std::invalid_argument saying what is wrong.
+std::pair<std::string, std::uint16_t> parse_discovery_server(const std::string& text);
+/// The discovery of this process from kPeersVariable and kDiscoveryServerVariable (at most one of
+/// them); throws std::invalid_argument naming the variable when a value is bad.
+Discovery discovery_from_environment();
+
 struct ParticipantOptions {
   int domain = 0;
   std::uint32_t session = 0;  // 0: serve any session (partition wildcard)
@@ -42,7 +72,8 @@ struct ParticipantOptions {
 
 class Participant {
  public:
-  explicit Participant(const ParticipantOptions& options);
+  /// `partition` non-empty: this partition instead of the session's (the batch/worker rendezvous).
+  explicit Participant(const ParticipantOptions& options, const std::string& partition = "");
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -4,7 +4,7 @@
 # those of config/sensors/phlab.yaml (seed 000 Table 2), switched on per signal and field with the
 # sensors.<signal>.<field> keys. "Combined" is every sensor group at once; the wind and turbulence
 # rows, the totals and the 50 Hz baseline are in seed000_tables_wind.yaml, seed000_tables_totals.yaml
-# and seed000_tables_50hz.yaml. Run: /usr/bin/python3 scripts/study_seed000.py (or indisim batch).
+# and seed000_tables_50hz.yaml. Run: /usr/bin/python3 scripts/study_seed000.py (indisim batch).
 base: ../scenarios/citation_3211.yaml
 seed: 1
 # Wall-clock failure detection only (no number depends on it): generous, as the study shares the cores.

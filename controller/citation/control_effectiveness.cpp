@@ -1,6 +1,7 @@
 #include "controller/citation/control_effectiveness.hpp"
 
 #include <Eigen/LU>
+#include <stdexcept>
 
 namespace indisim::controller::citation {
 
@@ -17,6 +18,29 @@ ControlEffectiveness::ControlEffectiveness(const plant::citation::CitationParams
   const Eigen::Matrix3d inverse_inertia = plant::citation::inertia_matrix(model.mass).inverse();
   effectiveness_per_rho_V2_ = axis_scale.asDiagonal() * inverse_inertia *
                               (0.5 * model.geometry.wing_area) * moment_derivatives;
+}
+
+ScaleRamp load_scale_ramp(const config::ParamReader& controller_block) {
+  const config::ParamReader block = controller_block.child("G_hat_scale_ramp");
+  ScaleRamp ramp;
+  const config::Spec factor{.min = 0, .min_open = true};
+  ramp.from = block.real("from", ramp.from, factor);
+  ramp.to = block.real("to", ramp.to, factor);
+  ramp.start = block.duration("start_s", ramp.start, {.unit = "s", .min = 0});
+  ramp.end = block.duration("end_s", ramp.start, {.unit = "s", .min = 0});
+  if (ramp.end < ramp.start) block.fail("end_s", "must not be before start_s");
+  return ramp;
+}
+
+plant::citation::CitationParams load_onboard_model(const ControllerContext& context,
+                                                   const std::string& controller_type) {
+  if (context.plant_block == nullptr) {
+    throw std::invalid_argument("Citation " + controller_type +
+                                " controller needs the plant block for its on-board model");
+  }
+  config::LoadContext model_reading;
+  return plant::citation::load_citation_params(
+      config::ParamReader(*context.plant_block, "plant", model_reading));
 }
 
 }  // namespace indisim::controller::citation

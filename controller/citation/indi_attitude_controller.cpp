@@ -196,4 +196,12 @@ void IndiAttitudeController::step(const ControllerInput& input, std::span<double
   command[delta_r_command_] = surface_command(2);
 }
 
+std::vector<DiagnosticOutput> IndiAttitudeController::diagnostic_outputs() const {
+  return {{"rate_lag", "samples"}};
+}
+
+void IndiAttitudeController::diagnostics(std::span<double> values) const {
+  values[0] = applied_rate_lag_samples();
+}
+
 }  // namespace indisim::controller::citation

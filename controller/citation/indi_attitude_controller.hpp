@@ -28,6 +28,10 @@
 //   7. the ASDF update with this instant's u_c, nu and the unsynchronised feedback.
 // At k = 0: x(t_-1) = x(t_0), u(t_-1) = u(t_0) (zero angular-acceleration estimate, filters at
 //   rest on the first samples, omega_rm,0 = the measured rates).
+// Diagnostic output (controller.hpp): rate_lag (samples, i.e. control periods) = the lag the
+//   synchroniser applied at this step, positive when the actuator feedback is delayed (the rates
+//   lag it): the configured one (sync.mode fixed), the ASDF estimate of the previous step (asdf;
+//   seed 000 Fig. 9 plots its final value against the true mismatch), or 0 (none).
 // Rate: controller.period_s (ControllerContext::period). States: filters, histories, integrators,
 //   omega_rm, ASDF sums. step() does not allocate.
 // Stale measurements are used as delivered (the latest sample held), as a flight computer would.
@@ -90,6 +94,8 @@ class IndiAttitudeController final : public Controller {
                          const ControllerContext& context);
 
   void step(const ControllerInput& input, std::span<double> command) override;
+  std::vector<DiagnosticOutput> diagnostic_outputs() const override;
+  void diagnostics(std::span<double> values) const override;
 
   /// Lag currently applied by the synchroniser (periods; positive: actuator feedback delayed).
   int applied_rate_lag_samples() const { return synchroniser_.rate_lag_samples(); }

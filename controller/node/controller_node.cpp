@@ -20,6 +20,8 @@ struct ControllerNode::Run {
   dds::LockstepCounters counters;
   std::vector<double> reference_values;
   std::vector<double> command;
+  std::vector<double>
+      diagnostics;  // the controller's diagnostic values, diagnostic_outputs() order
   ActuatorCommand sample;
 };
 
@@ -109,6 +111,16 @@ void ControllerNode::on_control(const RunControl& control) {
     run->sample.session(key.session);
     run->sample.run(key.run);
     run->sample.controller(options_.controller_name);
+    const auto outputs = run->controller->diagnostic_outputs();
+    if (outputs.size() > kMaxDiagnosticOutputs) {
+      throw std::logic_error("controller " + options_.controller_name + " declares " +
+                             std::to_string(outputs.size()) + " diagnostic outputs, at most " +
+                             std::to_string(kMaxDiagnosticOutputs) + " fit a command");
+    }
+    std::vector<std::string> names;
+    for (const auto& output : outputs) names.push_back(output.key());
+    run->sample.diagnostic_names(names);
+    run->diagnostics.resize(outputs.size());
   } catch (const std::exception& error) {
     spdlog::error("run {}: cannot configure controller {}: {}", key.run, options_.controller_name,
                   error.what());
@@ -152,6 +164,8 @@ void ControllerNode::on_measurement(const MeasurementFrame& frame) {
   run.sample.step(frame.step());
   run.sample.t_sample_ns(t_k);
   run.sample.values(run.command);
+  run.controller->diagnostics(run.diagnostics);
+  run.sample.diagnostic_values(run.diagnostics);
   try {
     command_writer_.write(run.sample);
   } catch (const std::exception& error) {

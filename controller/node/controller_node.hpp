@@ -1,8 +1,9 @@
 // A controller's DDS node: measurements in, commands out (one hop of the lockstep ring).
 //
 // Inputs:  run_control, measurement_frame k.
-// Outputs: actuator_command k from the controller named `options.controller_name` ("controller" is the
-//          scenario's `controller` block, any other name its `controllers.<NAME>` block); the reference is
+// Outputs: actuator_command k from the controller named `options.controller_name` ("controller" is
+//          the scenario's `controller` block, any other name its `controllers.<NAME>` block), with
+//          the controller's diagnostic outputs (controller.hpp) after that step; the reference is
 //          evaluated here from the scenario text (orchestrator/reference.hpp), never received.
 //          component_status "controller:<name>".
 // Lockstep: measurement frames are taken in step order; any other step is out of order and ignored.

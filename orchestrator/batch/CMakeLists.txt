@@ -11,5 +11,7 @@ target_link_libraries(indisim_batch_core PUBLIC indisim_common SQLite::SQLite3 y
 
 add_library(indisim_batch STATIC
   lane.cpp
+  worker.cpp
+  worker_pool.cpp
 )
 target_link_libraries(indisim_batch PUBLIC indisim_batch_core indisim_orchestrator_node)

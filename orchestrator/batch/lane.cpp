@@ -8,7 +8,36 @@
 
 namespace indisim::batch {
 
-Lane::Lane(int number, LaneOptions options) : number_(number), options_(std::move(options)) {
+void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uint32_t session,
+                           int domain, const std::filesystem::path& log_dir,
+                           const std::string& log_prefix) {
+  for (const std::string component : {"plant", "sensors", "controller"}) {
+    supervisor.spawn(component,
+                     {"node", component, "--session", std::to_string(session), "--domain",
+                      std::to_string(domain)},
+                     log_dir / (log_prefix + "-" + component + ".log"));
+  }
+}
+
+void LocalHost::start(std::uint32_t session) {
+  supervisor_ = std::make_unique<orchestrator::ProcessSupervisor>();
+  spawn_lane_components(*supervisor_, session, domain_, log_dir_,
+                        "lane" + std::to_string(lane_number_));
+}
+
+std::optional<std::string> LocalHost::check() {
+  return supervisor_ ? supervisor_->check() : std::nullopt;
+}
+
+void LocalHost::stop() {
+  if (!supervisor_) return;
+  supervisor_->stop_all(2.0);
+  if (supervisor_->any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  supervisor_.reset();
+}
+
+Lane::Lane(int number, LaneOptions options, std::unique_ptr<LaneHost> host)
+    : number_(number), options_(options), host_(std::move(host)) {
   launch();
 }
 
@@ -18,34 +47,27 @@ Lane::~Lane() {
 
 void Lane::launch() {
   session_ = dds::draw_session_id();
-  supervisor_ = std::make_unique<orchestrator::ProcessSupervisor>();
-  for (const std::string component : {"plant", "sensors", "controller"}) {
-    supervisor_->spawn(
-        component,
-        {"node", component, "--session", std::to_string(session_), "--domain",
-         std::to_string(options_.domain)},
-        options_.log_dir / ("lane" + std::to_string(number_) + "-" + component + ".log"));
-  }
+  host_->start(session_);
   dispatcher_ = std::make_unique<dds::Dispatcher>(dds::Dispatcher::Mode::inline_in_listener);
   participant_ = std::make_unique<dds::Participant>(
       dds::ParticipantOptions{options_.domain, session_, "orchestrator", false});
   node_ = std::make_unique<orchestrator::OrchestratorNode>(*participant_, *dispatcher_);
+  running_ = true;
   draining_ = false;
-  spdlog::info("lane {} started, session {:08x}", number_, session_);
+  spdlog::info("lane {} started{}, session {:08x}", number_, host_->where(), session_);
 }
 
 void Lane::stop() {
-  if (!supervisor_) return;
+  if (!running_) return;
+  running_ = false;
   if (node_) node_->shutdown(session_);
   // Let the shutdown sample leave before the participant goes.
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   node_.reset();
   participant_.reset();
-  supervisor_->stop_all(2.0);
-  if (supervisor_->any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  host_->stop();
   if (dispatcher_) dispatcher_->stop();
   dispatcher_.reset();
-  supervisor_.reset();
   active_.clear();
 }
 
@@ -66,12 +88,12 @@ void Lane::submit(std::uint64_t index, std::shared_ptr<const orchestrator::Scena
 std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
   std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> ended;
   if (!node_) return ended;
-  const auto death = supervisor_->check();
+  const auto death = host_->check();
   if (death) {
-    spdlog::warn("lane {}: {}", number_, *death);
+    spdlog::warn("lane {}{}: {}", number_, host_->where(), *death);
     for (const auto index : active_) {
       node_->fail(dds::RunKey{session_, static_cast<std::uint32_t>(index)},
-                  *death + " (lane " + std::to_string(number_) + ")");
+                  *death + " (lane " + std::to_string(number_) + host_->where() + ")");
     }
   }
   for (auto& [key, result] : node_->poll()) {
@@ -87,9 +109,14 @@ std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
     draining_ = true;
   }
   if (draining_ && active_.empty()) {
-    spdlog::info("lane {}: restarting its processes", number_);
     stop();
-    launch();
+    if (host_->gone()) {
+      spdlog::warn("lane {}{}: retired, its worker is gone", number_, host_->where());
+      retired_ = true;
+    } else {
+      spdlog::info("lane {}{}: restarting its processes", number_, host_->where());
+      launch();
+    }
   }
   return ended;
 }

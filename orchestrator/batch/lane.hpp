@@ -1,19 +1,23 @@
-// A batch lane: one set of plant, sensors and controller child processes (`indisim node ...`)
-// reused from run to run, with the orchestrator node that drives up to `runs_per_lane` runs on it
-// at once (keyed by run index, so the processes step several runs per message).
+// A batch lane: one set of plant, sensors and controller processes (`indisim node ...`) reused
+// from run to run, with the orchestrator node that drives up to `runs_per_lane` runs on it at once
+// (keyed by run index, so the processes step several runs per message). The processes are children
+// of the batch (LocalHost) or of a worker on another host (RemoteHost, worker_pool.hpp); the
+// orchestrator node is always in the batch process.
 //
 // Isolation: each incarnation of a lane draws its own session id, so lanes never see each other's
 // traffic and a restarted lane never sees samples of its previous processes.
-// Faults: a child that dies fails every run active on the lane with the supervisor's reason; the
-// lane is then restarted. A run that fails otherwise (timeout, hang, integrator error) stops new
-// runs from entering the lane until its active runs ended; then the lane is restarted, so a hung
-// process never takes more than the runs it held. `death_streak()` counts restarts caused by dead
-// children since the lane last completed a run.
+// Faults: a component that dies (or a worker that falls silent) fails every run active on the
+// lane with the reason; the lane is then restarted, or retired when its worker is gone. A run that
+// fails otherwise (timeout, hang, integrator error) stops new runs from entering the lane until its
+// active runs ended; then the lane is restarted, so a hung process never takes more than the runs
+// it held. `death_streak()` counts restarts caused by dead components since the lane last
+// completed a run.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -26,15 +30,54 @@
 
 namespace indisim::batch {
 
+/// Starts a lane's plant, sensors and controller as children of `supervisor`, serving `session`
+/// on `domain`, logging to `log_dir`/`<log_prefix>-<component>.log`.
+void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uint32_t session,
+                           int domain, const std::filesystem::path& log_dir,
+                           const std::string& log_prefix);
+
+/// Where a lane's component processes live.
+class LaneHost {
+ public:
+  virtual ~LaneHost() = default;
+  /// Starts plant, sensors and controller serving `session`.
+  virtual void start(std::uint32_t session) = 0;
+  /// Non-blocking: why the components stopped serving, once ("plant process died (signal 9)").
+  virtual std::optional<std::string> check() = 0;
+  /// Ends the components (they were told to shut down just before).
+  virtual void stop() = 0;
+  /// True when no component can ever start here again (the worker is gone).
+  virtual bool gone() const = 0;
+  /// Where the lane runs, for messages ("" here, " on worker HOST").
+  virtual std::string where() const = 0;
+};
+
+/// The components as children of this process.
+class LocalHost final : public LaneHost {
+ public:
+  LocalHost(int lane_number, int domain, std::filesystem::path log_dir)
+      : lane_number_(lane_number), domain_(domain), log_dir_(std::move(log_dir)) {}
+  void start(std::uint32_t session) override;
+  std::optional<std::string> check() override;
+  void stop() override;
+  bool gone() const override { return false; }
+  std::string where() const override { return ""; }
+
+ private:
+  int lane_number_;
+  int domain_;
+  std::filesystem::path log_dir_;
+  std::unique_ptr<orchestrator::ProcessSupervisor> supervisor_;
+};
+
 struct LaneOptions {
   int domain = 0;
   int runs_per_lane = 1;
-  std::filesystem::path log_dir;  // DIR/logs: lane<N>-<component>.log
 };
 
 class Lane {
  public:
-  Lane(int number, LaneOptions options);
+  Lane(int number, LaneOptions options, std::unique_ptr<LaneHost> host);
   ~Lane();
   Lane(const Lane&) = delete;
   Lane& operator=(const Lane&) = delete;
@@ -44,13 +87,12 @@ class Lane {
   /// Starts run `index` (its scenario validated); `trace_file` empty: no trace.
   void submit(std::uint64_t index, std::shared_ptr<const orchestrator::Scenario> scenario,
               const std::filesystem::path& trace_file);
-  /// Detects dead children, restarts the lane when due; returns the runs that ended, by index.
+  /// Detects dead components, restarts the lane when due; returns the runs that ended, by index.
   std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> poll();
   std::size_t active() const { return active_.size(); }
   int death_streak() const { return death_streak_; }
-  std::vector<pid_t> pids() const {
-    return supervisor_ ? supervisor_->pids() : std::vector<pid_t>{};
-  }
+  /// True when the lane's worker is gone: it takes no more runs.
+  bool retired() const { return retired_; }
   /// Ends the lane's processes without reporting its active runs (SIGINT, end of batch).
   void stop();
 
@@ -59,13 +101,15 @@ class Lane {
 
   int number_;
   LaneOptions options_;
+  std::unique_ptr<LaneHost> host_;
   std::uint32_t session_ = 0;
-  std::unique_ptr<orchestrator::ProcessSupervisor> supervisor_;
   std::unique_ptr<dds::Dispatcher> dispatcher_;
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<orchestrator::OrchestratorNode> node_;
   std::set<std::uint64_t> active_;
+  bool running_ = false;
   bool draining_ = false;
+  bool retired_ = false;
   int death_streak_ = 0;
 };
 

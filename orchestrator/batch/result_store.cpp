@@ -106,7 +106,9 @@ ResultStore::ResultStore(const fs::path& directory) {
       "CREATE TABLE IF NOT EXISTS run_values(run_id INTEGER NOT NULL, position INTEGER NOT NULL,"
       " key TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY(run_id, position));"
       "CREATE TABLE IF NOT EXISTS run_metrics(run_id INTEGER NOT NULL, position INTEGER NOT NULL,"
-      " name TEXT NOT NULL, value REAL, PRIMARY KEY(run_id, position));");
+      " name TEXT NOT NULL, value REAL, PRIMARY KEY(run_id, position));"
+      "CREATE TABLE IF NOT EXISTS run_diagnostics(run_id INTEGER NOT NULL, position INTEGER NOT"
+      " NULL, name TEXT NOT NULL, value REAL, PRIMARY KEY(run_id, position));");
 }
 
 ResultStore::~ResultStore() {
@@ -176,6 +178,8 @@ void ResultStore::insert(const StoredRun& run) {
                  run.varied);
     insert_pairs("INSERT INTO run_metrics(run_id, position, name, value) VALUES(?, ?, ?, ?)",
                  run.metrics);
+    insert_pairs("INSERT INTO run_diagnostics(run_id, position, name, value) VALUES(?, ?, ?, ?)",
+                 run.diagnostics);
   } catch (...) {
     execute("ROLLBACK");
     throw;
@@ -211,6 +215,12 @@ std::vector<StoredRun> ResultStore::rows() const {
   Statement metrics(db_, "SELECT run_id, name, value FROM run_metrics ORDER BY run_id, position");
   while (metrics.step())
     out[position_of.at(metrics.integer(0))].metrics.emplace_back(metrics.text(1), metrics.real(2));
+  Statement diagnostics(
+      db_, "SELECT run_id, name, value FROM run_diagnostics ORDER BY run_id, position");
+  while (diagnostics.step()) {
+    out[position_of.at(diagnostics.integer(0))].diagnostics.emplace_back(diagnostics.text(1),
+                                                                         diagnostics.real(2));
+  }
   return out;
 }
 

@@ -7,6 +7,8 @@
 //   command) run_values(run_id, position, key, value)    the varied key paths and their YAML values
 //   run_metrics(run_id, position, name, value)  rms.total, rms.<sig>..., max_abs.<sig>... (NULL:
 //   not finite)
+//   run_diagnostics(run_id, position, name, value)  the controller's final diagnostic outputs,
+//   "<name>_<unit>" (summary.json "controller"; not a results.csv column)
 // and meta(key, value) holds the batch's identity (its file text, the varied keys) so that a resume
 // can be checked against the batch file it continues. The primary key makes "exactly once" a
 // database invariant: inserting a run index twice throws.
@@ -33,6 +35,7 @@ struct StoredRun {
   std::int64_t steps = 0;
   bool crashed = false;
   std::vector<std::pair<std::string, double>> metrics;  // "rms.total", "rms.x", "max_abs.x", ...
+  std::vector<std::pair<std::string, double>> diagnostics;  // "rate_lag_samples", ...
   double wall_time_s = 0;
   double startup_s = 0;
   std::string build;

@@ -18,6 +18,7 @@
 #include "orchestrator/batch/progress.hpp"
 #include "orchestrator/batch/report.hpp"
 #include "orchestrator/batch/result_store.hpp"
+#include "orchestrator/batch/worker_pool.hpp"
 #include "orchestrator/cli/commands.hpp"
 #include "orchestrator/scenario.hpp"
 
@@ -33,7 +34,9 @@ constexpr int kLaneDeathLimit = 3;
 struct BatchOptions {
   std::string batch_file;
   std::string out_dir;
-  int lanes = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int lanes = -1;  // -1: the core count, or none with --workers
+  int workers = 0;
+  double workers_timeout_s = 30;
   int runs_per_lane = 1;
   bool resume = false;
   std::string keep_traces = "failed";
@@ -91,6 +94,7 @@ batch::StoredRun stored_row(const batch::BatchSpec& spec, const batch::RunPoint&
   }
   for (const auto& [name, value] : result.max_abs)
     row.metrics.emplace_back("max_abs." + name, value);
+  row.diagnostics = result.controller;
   row.wall_time_s = result.wall_time_s;
   row.startup_s = result.startup_s;
   row.build = build;
@@ -98,7 +102,16 @@ batch::StoredRun stored_row(const batch::BatchSpec& spec, const batch::RunPoint&
   return row;
 }
 
-int execute_batch(const BatchOptions& options) {
+int execute_batch(BatchOptions options) {
+  if (options.lanes < 0) {
+    options.lanes = options.workers > 0
+                        ? 0
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  if (options.lanes == 0 && options.workers == 0) {
+    std::cerr << "indisim: --lanes 0 leaves no lane: give --workers W or at least one lane\n";
+    return kExitUsage;
+  }
   const batch::BatchSpec spec = batch::load_batch_file(options.batch_file);
   const fs::path out_dir = options.out_dir.empty()
                                ? fs::path("out") / fs::path(options.batch_file).stem()
@@ -123,6 +136,28 @@ int execute_batch(const BatchOptions& options) {
         std::cerr << "indisim: warning: " << warning << "\n";
     }
     scenarios[point.index] = std::move(scenario);
+  }
+
+  // Lanes on other hosts: the first `workers` free workers found, with every lane they offer.
+  install_interrupt_handlers();
+  std::unique_ptr<batch::WorkerPool> pool;
+  std::vector<batch::WorkerPool::Worker> workers;
+  if (options.workers > 0) {
+    pool = std::make_unique<batch::WorkerPool>(options.domain, dds::draw_session_id());
+    workers = pool->wait_for(options.workers, options.workers_timeout_s,
+                             [] { return interrupt_signal != 0; });
+    if (interrupt_signal != 0) return kExitInterrupted;
+    if (static_cast<int>(workers.size()) < options.workers) {
+      std::cerr << "indisim: found " << workers.size() << " of " << options.workers
+                << " free workers on domain " << options.domain << " within "
+                << options.workers_timeout_s
+                << " s: is `indisim node worker` running there with the same --domain and "
+                   "discovery option (--peers or --discovery-server)?\n";
+      return kExitFailed;
+    }
+    for (const auto& worker : workers) {
+      std::printf("worker %08x on %s: %d lanes\n", worker.id, worker.host.c_str(), worker.lanes);
+    }
   }
 
   batch::ResultStore store(out_dir);
@@ -155,10 +190,10 @@ int execute_batch(const BatchOptions& options) {
   auto logger = spdlog::basic_logger_mt("batch", (out_dir / "logs" / "batch.log").string(), false);
   spdlog::set_default_logger(logger);
   spdlog::flush_every(std::chrono::seconds(1));
-  install_interrupt_handlers();
   const std::string build = build_fingerprint();
-  spdlog::info("batch {}: {} runs, {} to do, {} lanes x {} runs", options.batch_file, total,
-               pending.size(), options.lanes, options.runs_per_lane);
+  spdlog::info("batch {}: {} runs, {} to do, {} local lanes + {} workers, {} runs per lane",
+               options.batch_file, total, pending.size(), options.lanes, workers.size(),
+               options.runs_per_lane);
 
   std::uint64_t done = done_before.size();
   std::uint64_t failed = 0;
@@ -166,12 +201,21 @@ int execute_batch(const BatchOptions& options) {
   batch::ProgressLine progress(stdout, total, done);
   bool stopped_early = false;
   if (!pending.empty()) {
-    std::vector<std::unique_ptr<batch::Lane>> lanes;
+    std::vector<std::unique_ptr<batch::LaneHost>> hosts;
+    for (int i = 0; i < options.lanes; ++i) {
+      hosts.push_back(std::make_unique<batch::LocalHost>(i, options.domain, out_dir / "logs"));
+    }
+    for (const auto& worker : workers) {
+      for (int slot = 0; slot < worker.lanes; ++slot)
+        hosts.push_back(std::make_unique<batch::RemoteHost>(*pool, worker, slot));
+    }
     const auto needed = (pending.size() + options.runs_per_lane - 1) / options.runs_per_lane;
-    const int lane_count = static_cast<int>(std::min<std::size_t>(options.lanes, needed));
-    for (int i = 0; i < lane_count; ++i) {
+    hosts.resize(std::min(hosts.size(), needed));
+    std::vector<std::unique_ptr<batch::Lane>> lanes;
+    for (std::size_t i = 0; i < hosts.size(); ++i) {
       lanes.push_back(std::make_unique<batch::Lane>(
-          i, batch::LaneOptions{options.domain, options.runs_per_lane, out_dir / "logs"}));
+          static_cast<int>(i), batch::LaneOptions{options.domain, options.runs_per_lane},
+          std::move(hosts[i])));
     }
     std::size_t active = 0;
     while ((!pending.empty() || active > 0) && interrupt_signal == 0) {
@@ -205,12 +249,13 @@ int execute_batch(const BatchOptions& options) {
           spdlog::info("run {} {} {}", index, result.status, result.reason);
         }
         active += lane->active();
-        all_failing = all_failing && lane->death_streak() >= kLaneDeathLimit;
+        all_failing = all_failing && (lane->retired() || lane->death_streak() >= kLaneDeathLimit);
       }
       progress.update(done, failed);
       if (all_failing) {
         std::cerr << "\nindisim: every lane lost a component " << kLaneDeathLimit
-                  << " times in a row without completing a run: stopping the batch (see "
+                  << " times in a row without completing a run, or lost its worker: stopping the "
+                     "batch (see "
                   << (out_dir / "logs").string() << ")\n";
         stopped_early = true;
         break;
@@ -242,8 +287,19 @@ void register_batch_command(CLI::App& app, int& exit_code) {
   command->add_option("--out", options->out_dir, "output directory (default out/<batch name>)");
   command
       ->add_option("--lanes", options->lanes,
-                   "sets of component processes (default: the core count)")
-      ->check(CLI::Range(1, 256));
+                   "sets of component processes on this host (default: the core count; 0 with "
+                   "--workers)")
+      ->check(CLI::Range(0, 256));
+  command
+      ->add_option("--workers", options->workers,
+                   "also use every lane of W workers (indisim node worker, other hosts): wait "
+                   "for W free workers first")
+      ->check(CLI::Range(0, 256));
+  command
+      ->add_option("--workers-timeout", options->workers_timeout_s,
+                   "seconds to wait for the --workers (default 30; then exit 1)")
+      ->check(CLI::PositiveNumber);
+  add_discovery_options(*command);
   command->add_option("--runs-per-lane", options->runs_per_lane, "runs each lane steps at once")
       ->check(CLI::Range(1, 4096));
   command->add_flag("--resume", options->resume,

@@ -17,6 +17,11 @@ inline constexpr int kExitInterrupted = 130;
 extern std::atomic<int> interrupt_signal;
 void install_interrupt_handlers();
 
+/// Adds --peers IP[,IP...] and --discovery-server IP:PORT (common/dds/participant.hpp) to
+/// `command`: a given value is checked (exit 2 when bad) and put into the environment, where every
+/// participant of this process and of its children reads it.
+void add_discovery_options(CLI::App& command);
+
 void register_run_command(CLI::App& app, int& exit_code);
 void register_node_command(CLI::App& app, int& exit_code);
 void register_keys_command(CLI::App& app, int& exit_code);

@@ -1,15 +1,18 @@
 // `indisim node plant|sensors|controller ...`: one component alone (multi-host deployments, the
-// children of `indisim run --mode processes`, hot-plugged controllers).
+// children of `indisim run --mode processes`, hot-plugged controllers); `indisim node worker`: a
+// host offering batch lanes.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <thread>
 
 #include "common/dds/participant.hpp"
 #include "controller/node/controller_node.hpp"
+#include "orchestrator/batch/worker.hpp"
 #include "orchestrator/cli/commands.hpp"
 #include "plant/node/plant_node.hpp"
 #include "sensors/node/sensors_node.hpp"
@@ -32,7 +35,47 @@ int serve(const std::string& participant_name, const dds::NodeOptions& options) 
   return interrupt_signal == SIGINT ? kExitInterrupted : kExitCompleted;
 }
 
+// Checks a discovery option's value with `parse`, then makes it the process's discovery (the other
+// variable is removed: the option given wins over the environment).
+template <class Parse>
+std::function<void(const std::string&)> set_discovery(const std::string& option,
+                                                      const char* variable, const char* other,
+                                                      Parse parse) {
+  return [option, variable, other, parse](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const std::invalid_argument& error) {
+      throw CLI::ValidationError(option, error.what());
+    }
+    setenv(variable, text.c_str(), 1);
+    unsetenv(other);
+  };
+}
+
+int serve_worker(const batch::WorkerOptions& options) {
+  install_interrupt_handlers();
+  std::filesystem::create_directories(options.log_dir);
+  batch::Worker worker(options);
+  worker.serve([] { return interrupt_signal != 0; });
+  return interrupt_signal == SIGINT ? kExitInterrupted : kExitCompleted;
+}
+
 }  // namespace
+
+void add_discovery_options(CLI::App& command) {
+  auto* peers = command.add_option_function<std::string>(
+      "--peers",
+      set_discovery("--peers", dds::kPeersVariable, dds::kDiscoveryServerVariable,
+                    dds::parse_peers),
+      "IP[,IP...]: discover the processes of these hosts by unicast, without multicast");
+  auto* server = command.add_option_function<std::string>(
+      "--discovery-server",
+      set_discovery("--discovery-server", dds::kDiscoveryServerVariable, dds::kPeersVariable,
+                    dds::parse_discovery_server),
+      "IP:PORT: discover through this Fast DDS discovery server (fastdds discovery -i 0 -l IP "
+      "-p PORT)");
+  peers->excludes(server);
+}
 
 void register_node_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<dds::NodeOptions>();
@@ -46,6 +89,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
         ->add_option("--test-step-sleep-us", options->test_step_sleep_us,
                      "test only: sleep before each output")
         ->check(CLI::NonNegativeNumber);
+    add_discovery_options(*command);
   };
   CLI::App* plant = node->add_subcommand("plant", "the plant (vehicle dynamics, command path)");
   add_common(plant);
@@ -88,6 +132,21 @@ void register_node_command(CLI::App& app, int& exit_code) {
     exit_code =
         serve<controller::ControllerNode>("controller:" + options->controller_name, *options);
   });
+
+  auto worker_options = std::make_shared<batch::WorkerOptions>();
+  worker_options->lanes = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  worker_options->log_dir = "out/worker";
+  CLI::App* worker = node->add_subcommand(
+      "worker",
+      "offer lanes of this host to batches (indisim batch --workers): runs their plant, sensors "
+      "and controller processes");
+  worker->add_option("--lanes", worker_options->lanes, "lanes offered (default: the core count)")
+      ->check(CLI::Range(1, 256));
+  worker->add_option("--domain", worker_options->domain, "DDS domain")->check(CLI::Range(0, 232));
+  worker->add_option("--log-dir", worker_options->log_dir,
+                     "component logs, lane<N>-<component>.log (default out/worker)");
+  add_discovery_options(*worker);
+  worker->callback([worker_options, &exit_code] { exit_code = serve_worker(*worker_options); });
 }
 
 }  // namespace indisim::cli

@@ -249,6 +249,7 @@ void add_run_options(CLI::App& command, RunOptions& options, bool with_mode) {
   command.add_option("--domain", options.domain, "DDS domain")->check(CLI::Range(0, 232));
   command.add_option("--test-slow", options.test_slow,
                      "test only: COMPONENT:MICROSECONDS sleep per step");
+  add_discovery_options(command);
 }
 
 }  // namespace

@@ -28,6 +28,8 @@ struct OrchestratorNode::ActiveRun {
     std::string crash_reason;
     std::vector<double> truth, measured, command;
     std::vector<std::uint8_t> stale;
+    std::vector<std::string> diagnostic_names;  // of the command's controller, "<name>_<unit>"
+    std::vector<double> diagnostic_values;
   };
   struct ComponentSeen {
     ComponentStatus status;
@@ -50,6 +52,10 @@ struct OrchestratorNode::ActiveRun {
   std::map<std::string, ComponentSeen> components;  // expected components
   Clock::time_point configured_at, first_step_at, last_progress, ending_since;
   std::int64_t out_of_order = 0;
+  // The diagnostic outputs that came with the command of the last row written (its controller was
+  // in charge at that step).
+  std::vector<std::string> diagnostic_names;
+  std::vector<double> diagnostic_values;
   RunResult result;
 
   const std::string& active_at(std::int64_t step) const {
@@ -226,6 +232,10 @@ void OrchestratorNode::on_command(const ActuatorCommand& command) {
     return;
   }
   slot->command.assign(command.values().begin(), command.values().end());
+  slot->diagnostic_names.assign(command.diagnostic_names().begin(),
+                                command.diagnostic_names().end());
+  slot->diagnostic_values.assign(command.diagnostic_values().begin(),
+                                 command.diagnostic_values().end());
   slot->has_command = true;
   complete_rows(run);
 }
@@ -245,6 +255,8 @@ void OrchestratorNode::complete_rows(ActiveRun& run) {
                            slot.command);
     }
     run.scorer->add_row(slot.truth, run.reference_values);
+    run.diagnostic_names = slot.diagnostic_names;
+    run.diagnostic_values = slot.diagnostic_values;
     run.last_progress = Clock::now();
     ++run.next_row;
     if (slot.crashed) {
@@ -397,6 +409,9 @@ void OrchestratorNode::finish(ActiveRun& run, const std::string& status,
   for (std::size_t i = 0; i < s.truth.size(); ++i) {
     r.max_abs.emplace_back(s.truth[i].name, run.scorer->max_abs()[i]);
   }
+  r.controller.clear();
+  for (std::size_t i = 0; i < run.diagnostic_names.size() && i < run.diagnostic_values.size(); ++i)
+    r.controller.emplace_back(run.diagnostic_names[i], run.diagnostic_values[i]);
   if (run.trace) {
     try {
       run.trace->close();

@@ -3,7 +3,8 @@
 // scores them, and ends runs: completed, crashed (still completed) or failed with a reason.
 //
 // Inputs:  truth_frame, measurement_frame, actuator_command (active controller only),
-// component_status. Outputs: run_control (configure, end, shutdown), step_grant, run_summary.
+// component_status. Outputs: run_control (configure, end, shutdown), step_grant, run_summary;
+//          the result carries the diagnostic outputs of the controller in charge at the last row.
 // Rates:   grants at most `kLookahead` steps beyond the last row written; with `pace` > 0 also no
 // further
 //          than wall time allows (pace x real time). Neither changes any number.

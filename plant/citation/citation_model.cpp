@@ -81,6 +81,7 @@ struct CitationModel::Evaluation {
   double airspeed = 0;             // m/s
   double alpha = 0;                // rad
   double beta = 0;                 // rad
+  Eigen::Vector3d surfaces;        // rad, the surface positions acting on the aerodynamics
 };
 
 CitationModel::CitationModel(const CitationParams& params, const Disturbances* disturbances)
@@ -118,7 +119,17 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
 
   const Eigen::Vector3d velocity = x.segment<3>(kU);
   const Eigen::Vector3d omega = x.segment<3>(kP);
-  const Eigen::Vector3d surfaces = x.segment<3>(kDeltaA);
+  const CitationActuators& actuators = params_.actuators;
+  // An ideal actuator has no state of its own: the surface is the clipped command (the surface
+  // states then stay at their initial values and have zero derivative).
+  const Eigen::Vector3d surfaces =
+      actuators.ideal
+          ? Eigen::Vector3d(
+                std::clamp(command[kCmdDeltaA], actuators.delta_a.min, actuators.delta_a.max),
+                std::clamp(command[kCmdDeltaE], actuators.delta_e.min, actuators.delta_e.max),
+                std::clamp(command[kCmdDeltaR], actuators.delta_r.min, actuators.delta_r.max))
+          : Eigen::Vector3d(x.segment<3>(kDeltaA));
+  out.surfaces = surfaces;
   const Eigen::Quaterniond attitude(x[kQuatW], x[kQuatX], x[kQuatY], x[kQuatZ]);
   const Eigen::Quaterniond unit_attitude = attitude.normalized();
   out.body_to_earth = unit_attitude.toRotationMatrix();
@@ -218,21 +229,29 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
   xdot[kQuatY] = 0.5 * (qw * q + qz * p - qx * r) + norm_correction * qy;
   xdot[kQuatZ] = 0.5 * (qw * r + qx * q - qy * p) + norm_correction * qz;
 
-  const CitationActuators& actuators = params_.actuators;
-  xdot[kDeltaA] =
-      surface_rate(command[kCmdDeltaA], surfaces[0], actuators.bandwidth, actuators.delta_a);
-  xdot[kDeltaE] =
-      surface_rate(command[kCmdDeltaE], surfaces[1], actuators.bandwidth, actuators.delta_e);
-  xdot[kDeltaR] =
-      surface_rate(command[kCmdDeltaR], surfaces[2], actuators.bandwidth, actuators.delta_r);
+  if (actuators.ideal) {
+    xdot.segment<3>(kDeltaA).setZero();
+  } else {
+    xdot[kDeltaA] =
+        surface_rate(command[kCmdDeltaA], surfaces[0], actuators.bandwidth, actuators.delta_a);
+    xdot[kDeltaE] =
+        surface_rate(command[kCmdDeltaE], surfaces[1], actuators.bandwidth, actuators.delta_e);
+    xdot[kDeltaR] =
+        surface_rate(command[kCmdDeltaR], surfaces[2], actuators.bandwidth, actuators.delta_r);
+  }
 
   const CitationThrust& engine = params_.thrust;
   const double speed_error = params_.trim.airspeed - airspeed;
   const double demand = x[kSpeedIntegrator] + engine.speed_kp * speed_error;
-  const bool saturated_high = demand > engine.max && speed_error > 0;
-  const bool saturated_low = demand < engine.min && speed_error < 0;
-  xdot[kThrust] = (std::clamp(demand, engine.min, engine.max) - x[kThrust]) / engine.time_constant;
-  xdot[kSpeedIntegrator] = saturated_high || saturated_low ? 0.0 : engine.speed_ki * speed_error;
+  const double delivered_demand = std::clamp(demand, engine.min, engine.max);
+  xdot[kThrust] = (delivered_demand - x[kThrust]) / engine.time_constant;
+  // Back-calculation anti-windup (Astrom & Hagglund, "Advanced PID Control", section 3.5) with the
+  // tracking time constant T_t = the engine lag: the right-hand side stays continuous. Freezing the
+  // integrator while saturated (conditional integration) switches it discontinuously, and a
+  // trajectory sliding along demand = limit then made CVODE's fixed-point iteration fail on every
+  // step (1e6 right-hand-side calls per 10 ms period, seen with 100 ms of pitch-rate delay).
+  xdot[kSpeedIntegrator] =
+      engine.speed_ki * speed_error + (delivered_demand - demand) / engine.time_constant;
 }
 
 Eigen::VectorXd CitationModel::initial_state() const {
@@ -273,7 +292,7 @@ void CitationModel::outputs(double t_s, const Eigen::Ref<const Eigen::VectorXd>&
   y[kTruthNy] = evaluation.specific_force.y() / params_.atmosphere.g0;
   y.segment<3>(kTruthX) = x.segment<3>(kNorth);
   y.segment<3>(kTruthVx) = evaluation.xdot.segment<3>(kNorth);
-  y.segment<3>(kTruthDeltaA) = x.segment<3>(kDeltaA);
+  y.segment<3>(kTruthDeltaA) = evaluation.surfaces;
   y[kTruthThrust] = x[kThrust];
   y[kTruthH] = -x[kDown];
 }

@@ -10,7 +10,8 @@
 //   Vx Vy Vz (m/s, earth NED, ground-relative), delta_a delta_e delta_r (rad, surface positions),
 //   thrust (N), h (m).
 // States (CitationState): position NED (m); body velocity relative to the ground u v w (m/s);
-//   attitude quaternion body -> NED (w x y z); body rates p q r (rad/s); surface positions (rad);
+//   attitude quaternion body -> NED (w x y z); body rates p q r (rad/s); surface positions (rad;
+//   constant and unused with ideal actuators);
 //   thrust (N); the airspeed-hold integrator (N).
 // Rates: continuous; `derivatives` and `outputs` do not allocate.
 // Parameters: CitationParams (citation_params.hpp), read from the `plant` block.
@@ -27,9 +28,11 @@
 //   air-relative alpha without the slope of the turbulence, which the stability-derivative model
 //   does not describe (the gust field is piecewise linear in time);
 // - actuators: delta_dot = clamp(bandwidth (clamp(delta_c, min, max) - delta), +-rate_max);
+//   with actuators.model ideal instead delta = clamp(delta_c, min, max) (no lag, no rate limit);
 // - thrust along body x through the c.g.: first-order lag to the demand of an airspeed-hold PI
-//   loop on the trim airspeed; its integrator stops while the demand is saturated in the direction
-//   it would grow (anti-windup).
+//   loop on the trim airspeed, with back-calculation anti-windup: d integrator/dt = ki (V_ref - V)
+//   + (clamp(demand, min, max) - demand) / time_constant (continuous, so CVODE never slides on a
+//   switching surface).
 #pragma once
 
 #include <Eigen/Core>

@@ -80,6 +80,8 @@ void load_surface(const ParamReader& block, SurfaceLimits& surface) {
 }
 
 void load_actuators(const ParamReader& block, CitationActuators& actuators) {
+  actuators.ideal = block.text("model", actuators.ideal ? "ideal" : "first_order",
+                               {"first_order", "ideal"}) == "ideal";
   actuators.bandwidth = block.real("bandwidth_rad_s", actuators.bandwidth, kPositive("rad/s"));
   load_surface(block.child("delta_a"), actuators.delta_a);
   load_surface(block.child("delta_e"), actuators.delta_e);

@@ -18,11 +18,12 @@
 //
 // Config keys below `plant` (units in the key names): aero_set; geometry.{wing_area_m2, span_m,
 // chord_m}; mass.{mass_kg, Ixx_kgm2, Iyy_kgm2, Izz_kgm2, Ixz_kgm2}; aero.<coefficient> (names as
-// the fields below, plus aero.alpha0_rad, aero.delta_e0_rad); actuators.{bandwidth_rad_s,
-// delta_a|delta_e|delta_r.{min_deg, max_deg, rate_deg_s}}; thrust.{time_constant_s, min_N, max_N,
-// speed_kp_N_per_m_s, speed_ki_N_per_m}; atmosphere.{rho0_kg_m3, T0_K, lapse_K_m, R_J_kgK,
-// g0_m_s2}; trim.{V_m_s, altitude_m}; envelope.{alpha_min_deg, alpha_max_deg, V_min_m_s, V_max_m_s,
-// h_min_m, phi_max_deg, theta_max_deg}.
+// the fields below, plus aero.alpha0_rad, aero.delta_e0_rad); actuators.{model (first_order|ideal),
+// bandwidth_rad_s, delta_a|delta_e|delta_r.{min_deg, max_deg, rate_deg_s}};
+// thrust.{time_constant_s, min_N, max_N, speed_kp_N_per_m_s, speed_ki_N_per_m};
+// atmosphere.{rho0_kg_m3, T0_K, lapse_K_m, R_J_kgK, g0_m_s2}; trim.{V_m_s, altitude_m};
+// envelope.{alpha_min_deg, alpha_max_deg, V_min_m_s, V_max_m_s, h_min_m, phi_max_deg,
+// theta_max_deg}.
 #pragma once
 
 #include <Eigen/Core>
@@ -74,6 +75,9 @@ struct SurfaceLimits {
 struct CitationActuators {
   // rad/s, first-order actuator 1/(s/bandwidth + 1) (seed 000 section III).
   double bandwidth = 13.0;
+  // `actuators.model: ideal`: each surface equals its command clipped to the travel, with no lag
+  // and no rate limit (seed 003 Fig. 7, tau_a = 0); bandwidth and rate_deg_s are then unused.
+  bool ideal = false;
   // Position limits: DASMAT (MODELS.md section 1). Rate limits: 40 deg/s on all three surfaces, our
   // choice (neither seed 000 nor DASMAT states one), see config/vehicles/citation500.yaml.
   // Signs: positive aileron rolls left (Cl_delta_a < 0), positive elevator (trailing edge down)

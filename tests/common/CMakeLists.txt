@@ -1,0 +1,3 @@
+indisim_add_test(NAME dispatcher_test LABEL unit
+  SOURCES dispatcher_test.cpp
+  LIBS indisim_dds)

@@ -280,6 +280,33 @@ TEST(CitationIndiPlus, AsdfSynchronisesUnequalFeedbackDelays) {
   EXPECT_NEAR(result.final_theta_error, 0.0, 1e-3);
 }
 
+// Section VI, Fig. 9 from the outside: the controller reports the lag it synchronises with as its
+// diagnostic output rate_lag (samples), so that a run can be scored on the identified mismatch.
+// With the Table 2 delays on the synthetic plant (rates 13 periods, surfaces 4) INDI+ reports the
+// true mismatch of 9 within one period; INDI without synchronisation reports 0; PID declares none.
+TEST(CitationIndiPlus, ReportsIdentifiedLagAsDiagnosticOutput) {
+  Fixture fixture;
+  auto controller = make("indi_plus", "{}", fixture.context);
+  const auto outputs = controller->diagnostic_outputs();
+  ASSERT_EQ(outputs.size(), 1u);
+  EXPECT_EQ(outputs[0].key(), "rate_lag_samples");
+  RotationModel plant;
+  plant.actuator_bandwidth = 13;
+  plant.rate_delay = 13;
+  plant.actuator_delay = 4;
+  fly(*controller, plant, 40.0, doublet_references);
+  std::array<double, 1> reported{};
+  controller->diagnostics(reported);
+  EXPECT_NEAR(reported[0], 9, 1);
+
+  auto unsynchronised = make("indi", "{}", fixture.context);
+  RotationModel undelayed;
+  fly(*unsynchronised, undelayed, 1.0, doublet_references);
+  unsynchronised->diagnostics(reported);
+  EXPECT_EQ(reported[0], 0);
+  EXPECT_TRUE(make("pid", "{}", fixture.context)->diagnostic_outputs().empty());
+}
+
 // The PID baseline starts from the trim deflections (bumpless) and answers a pitch-up error with
 // trailing-edge-up elevator: delta_e = trim + K_P q_c + K_I T q_c, q_c = 1.5 * 0.1 (Table 1).
 TEST(CitationPid, FirstStepIsTrimPlusTable1Response) {
@@ -458,8 +485,8 @@ TEST(CitationControllerFactory, MissingSignalIsNamed) {
   }
 }
 
-// step() of every type performs no heap allocation (DESIGN.md: the stepping loop does not
-// allocate).
+// step() and diagnostics() of every type perform no heap allocation (DESIGN.md: the stepping loop
+// does not allocate).
 TEST(CitationControllerFactory, StepDoesNotAllocate) {
   Fixture fixture;
   for (const auto& type : citation_controller_types()) {
@@ -470,6 +497,7 @@ TEST(CitationControllerFactory, StepDoesNotAllocate) {
     const std::array<double, 2> reference{0.1, 0.1};
     std::array<double, 3> applied{0.001, -0.04, 0.0};
     std::array<double, 3> command{};
+    std::vector<double> diagnostics(controller->diagnostic_outputs().size());
     g_allocations = 0;
     g_count_allocations = true;
     const auto counted = std::make_unique<int>(1);  // the counter sees an allocation...
@@ -477,6 +505,7 @@ TEST(CitationControllerFactory, StepDoesNotAllocate) {
     for (int k = 0; k < 100; ++k) {  // ...and none in step()
       frame[kP] += 0.001;
       controller->step({k, seconds_to_ns(k * kPeriod), frame, stale, reference, applied}, command);
+      controller->diagnostics(diagnostics);
       applied = command;
     }
     g_count_allocations = false;

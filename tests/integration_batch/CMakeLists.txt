@@ -2,3 +2,7 @@
 indisim_add_test(NAME batch_integration_test LABEL integration SERIAL TIMEOUT 600
   SOURCES batch_test.cpp
   LIBS indisim_batch_core)
+# Lanes on workers in other network namespaces (needs root; skips otherwise).
+indisim_add_test(NAME batch_multihost_test LABEL integration SERIAL TIMEOUT 600
+  SOURCES multihost_test.cpp
+  LIBS indisim_batch_core)

@@ -7,85 +7,10 @@
 #include <functional>
 #include <random>
 
-#include "../integration/indisim_process.hpp"
-#include "orchestrator/batch/result_store.hpp"
+#include "batch_helpers.hpp"
 
 namespace indisim::test {
 namespace {
-
-using Row = std::map<std::string, std::string>;
-
-// Columns that legitimately differ between invocations (timing, the build).
-const std::set<std::string> kVolatile{"wall_time_s", "startup_s", "build"};
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
-        fields.back() += '"', ++i;
-      else if (c == '"')
-        quoted = false;
-      else
-        fields.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
-// results.csv without the volatile columns, keyed by run_id.
-std::map<std::string, Row> stable_rows(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  const auto header = split_csv_line(line);
-  std::map<std::string, Row> rows;
-  while (std::getline(in, line)) {
-    const auto fields = split_csv_line(line);
-    Row row;
-    for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i) {
-      if (!kVolatile.contains(header[i])) row[header[i]] = fields[i];
-    }
-    rows[row["run_id"]] = row;
-  }
-  return rows;
-}
-
-std::size_t stored_rows(const fs::path& dir) {
-  if (!batch::ResultStore::exists(dir)) return 0;
-  return batch::ResultStore(dir).indices().size();
-}
-
-// A batch of the linear demo (seed 000 section III) in `dir`: 5 gains x `samples` Monte Carlo
-// samples of the actuator bandwidth and the sensor noise (so every run's seed matters).
-fs::path write_batch(const fs::path& dir, int samples, double duration_s) {
-  const fs::path file = dir / "batch.yaml";
-  std::ofstream(file) << "base: " << scenario_path("linear_siso") << "\n"
-                      << "seed: 7\n"
-                      << "set: { duration_s: " << duration_s << " }\n"
-                      << "sweep: { controller.K_x: [3, 5, 7, 9, 12] }\n"
-                      << "monte_carlo:\n  samples: " << samples << "\n"
-                      << "  vary: { plant.actuator.K_u: { uniform: [10.0, 16.0] },"
-                      << " sensors.x.noise_variance: { uniform: [0.0, 1.0e-4] } }\n";
-  return file;
-}
-
-Completed run_batch(const fs::path& batch_file, const fs::path& out,
-                    const std::vector<std::string>& extra, const fs::path& log_dir,
-                    double timeout_s = 300) {
-  fs::create_directories(log_dir);
-  std::vector<std::string> arguments{"batch", batch_file.string(), "--out", out.string()};
-  arguments.insert(arguments.end(), extra.begin(), extra.end());
-  return run_indisim(arguments, log_dir, timeout_s);
-}
 
 std::vector<pid_t> children_of(pid_t parent) {
   std::vector<pid_t> out;

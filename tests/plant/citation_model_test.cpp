@@ -313,6 +313,26 @@ TEST(CitationThrust, SpeedErrorDrivesIntegratorAndThrustLag) {
   EXPECT_NEAR(xdot[kThrust], params.thrust.speed_kp * 1.0 / params.thrust.time_constant, 1e-9);
 }
 
+// Back-calculation anti-windup keeps the integrator's derivative continuous across the thrust
+// limit: at a demand 1 N inside and 1 N outside the idle limit (speed error held, integrator moved)
+// the derivatives differ by (1 N + 1 N clipped) / tau, not by ki * error as a frozen integrator
+// would make them; beyond the limit the clipped surplus bleeds the integrator at 1/tau.
+TEST(CitationThrust, AntiWindupKeepsIntegratorDerivativeContinuousAtTheLimit) {
+  const CitationParams params;
+  const CitationModel model(params, nullptr);
+  Eigen::VectorXd x = model.initial_state();
+  x.segment<3>(kU) *= 101.0 / 100.0;  // 1 m/s fast: the loop asks for less thrust
+  const double speed_error = -1.0;    // m/s, V_ref - V
+  Eigen::VectorXd inside(model.state_size()), outside(model.state_size());
+  x[kSpeedIntegrator] = params.thrust.min + 1.0 - params.thrust.speed_kp * speed_error;
+  model.derivatives(0.0, x, model.initial_command(), inside);
+  x[kSpeedIntegrator] = params.thrust.min - 1.0 - params.thrust.speed_kp * speed_error;
+  model.derivatives(0.0, x, model.initial_command(), outside);
+  EXPECT_NEAR(inside[kSpeedIntegrator], params.thrust.speed_ki * speed_error, 1e-6);
+  EXPECT_NEAR(outside[kSpeedIntegrator],
+              params.thrust.speed_ki * speed_error + 1.0 / params.thrust.time_constant, 1e-6);
+}
+
 // Open loop from trim with the trim command the aircraft stays in level flight (an equilibrium,
 // also under integration); from 5 m/s below the trim speed, with the elevator at trim, the
 // speed-hold loop brings the airspeed back to 100 m/s (the only equilibrium with that elevator is

@@ -41,23 +41,20 @@ TEST(CitationBaseline, FiftyAndHundredHertzBaselinesDifferLittle) {
   }
 }
 
-// DESIGN.md "CLI": a run ends with exit 0 (completed, also when crashed) or 1 (failed), never by a
-// signal. Disabled: with 100 ms of rate-measurement delay on q alone, INDI's in-process run dies
-// with SIGSEGV inside CVODE (SUNNonlinSolSolve_FixedPoint, from PlantRunner::step on the dispatcher
-// thread) in most attempts, and with plant.integrator.method=bdf the plant hangs at t = 13 s; the
-// defect is in the plant's integration or the run driver (docs/studies/seed000.md).
-TEST(CitationBaseline, DISABLED_UnsynchronisedRateDelayRunEndsWithoutSignal) {
-  const auto out = std::filesystem::temp_directory_path() / "indisim_citation_signal_test";
-  const std::string command =
-      std::string(INDISIM_BINARY) + " run " + INDISIM_CONFIG_DIR +
-      "/scenarios/citation_3211.yaml --mode inprocess --out " + out.string() +
-      " --set controller.type=indi --set sensors.q.delay_s=0.1 > /dev/null 2>&1";
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    const int status = std::system(command.c_str());
-    EXPECT_FALSE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128))
-        << "attempt " << attempt;
-  }
-  std::filesystem::remove_all(out);
+// With 100 ms of delay on q alone INDI oscillates and, from t = 18.8 s, drives the airspeed hold
+// to idle thrust; the run must still fly all 40 s and give the same trace in both modes. (With the
+// integrator frozen at the limit the trajectory slid along the switching surface and CVODE's
+// fixed-point iteration failed on every step: 10^6 right-hand sides per period, then heartbeat
+// and step timeouts; see CitationThrust.AntiWindup* for the continuous law.)
+TEST(CitationBaseline, UnsynchronisedRateDelayRunFliesTheWholeScenarioInBothModes) {
+  const std::vector<std::string> delayed{"controller.type=indi", "sensors.q.delay_s=0.1"};
+  const auto inprocess = run_citation(delayed);
+  const auto processes = run_citation(delayed, "processes");
+  EXPECT_EQ(inprocess.summary["status"].as<std::string>(), "completed");
+  EXPECT_EQ(inprocess.summary["steps"].as<int>(), 4000);
+  EXPECT_FALSE(inprocess.crashed());
+  EXPECT_EQ(inprocess.column("delta_e_cmd_rad"), processes.column("delta_e_cmd_rad"));
+  EXPECT_EQ(inprocess.rms_total(), processes.rms_total());
 }
 
 }  // namespace

@@ -92,24 +92,32 @@ TEST(CitationPhenomena, SynchronisationRemovesUnsynchronisedDelayOscillation) {
   EXPECT_LT(synchronised_run.rms_total(), free_run.rms_total());
 }
 
-// Section VI, Fig. 9: with the Table 2 delays the ASDF identification of INDI+ ends within a few
-// control periods of the true mismatch of 88 ms (9 periods). The run outputs do not carry the
-// identified lag, so this is shown by its effect once identification has had the first two
-// maneuvers (t >= 20 s): INDI+ with ASDF oscillates no more than INDI+ synchronised 3 periods short
-// of the truth (rate lag 6), and tracks better than INDI+ without synchronisation.
+// Section VI.C, Fig. 9: "the delay identification ends within a few control periods of the true
+// mismatch". INDI+ identifies the mismatch by ASDF (sync.mode asdf, its default) and reports the
+// final synchronisation lag in summary.json (controller.rate_lag_samples). With the Table 2 delays
+// alone the true mismatch is (128 - 39.7) ms / 10 ms = 8.83 periods, and the lag, an integer, can
+// be right to within a period. With all the PH-LAB phenomena (bias, noise, 19.2 ms rate sampling)
+// the paper's Fig. 9 finds -10 to +30 ms, i.e. -1 to +3 periods, plus the same rounding.
 TEST(CitationPhenomena, AsdfIdentificationEndsWithinFewPeriodsOfTrueMismatch) {
-  auto identified = table2_feedback_delays();
-  identified.push_back("controller.type=indi_plus");  // sync.mode asdf by default
-  auto three_short = identified;
-  three_short.push_back("controller.sync.mode=fixed");
-  three_short.push_back("controller.sync.rate_lag_samples=6");
-  auto unsynchronised = identified;
-  unsynchronised.push_back("controller.sync.mode=none");
-  const std::size_t second_half = static_cast<std::size_t>(20 / kPeriod);
-  const auto identified_run = run_citation(identified);
-  EXPECT_LE(rate_oscillation(identified_run, second_half),
-            rate_oscillation(run_citation(three_short), second_half));
-  EXPECT_LT(identified_run.rms_total(), run_citation(unsynchronised).rms_total());
+  const double true_mismatch = (0.128 - 0.0397) / kPeriod;
+  auto delays_only = table2_feedback_delays();
+  delays_only.push_back("controller.type=indi_plus");
+  EXPECT_NEAR(run_citation(delays_only).diagnostic("rate_lag_samples"), true_mismatch, 1.0);
+  const double error = run_citation({"controller.type=indi_plus", "sensors.profile=phlab"})
+                           .diagnostic("rate_lag_samples") -
+                       true_mismatch;
+  EXPECT_GE(error, -1.0 - 1.0);
+  EXPECT_LE(error, 3.0 + 1.0);
+}
+
+// DESIGN.md principle 1 for the diagnostic outputs: the identified lag (and the score) of INDI+
+// with the PH-LAB phenomena are the same with every component in its own process as in one process.
+TEST(CitationPhenomena, IdentifiedLagIsTheSameInProcessesAndInprocessMode) {
+  const std::vector<std::string> phlab{"controller.type=indi_plus", "sensors.profile=phlab"};
+  const auto inprocess = run_citation(phlab, "inprocess");
+  const auto processes = run_citation(phlab, "processes");
+  EXPECT_EQ(processes.diagnostic("rate_lag_samples"), inprocess.diagnostic("rate_lag_samples"));
+  EXPECT_EQ(processes.rms_total(), inprocess.rms_total());
 }
 
 }  // namespace

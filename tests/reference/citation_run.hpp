@@ -1,6 +1,7 @@
-// Support for the seed 000 reference tests: one in-process `indisim run` of the Citation 3211
-// scenario with --set overrides, and what the tests read back from its outputs (summary.json,
-// trace.csv and the resolved scenario.yaml, DESIGN.md "summary.json" and "trace.csv").
+// Support for the seed 000 reference tests: one `indisim run` of the Citation 3211 scenario (in
+// process unless asked otherwise) with --set overrides, and what the tests read back from its
+// outputs (summary.json, trace.csv and the resolved scenario.yaml, DESIGN.md "summary.json" and
+// "trace.csv").
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -16,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace indisim::reference {
@@ -29,16 +29,18 @@ struct CitationRun {
   double rms_total() const { return summary["rms"]["total"].as<double>(); }
   bool crashed() const { return summary["crashed"].as<bool>(); }
   const std::vector<double>& column(const std::string& name) const { return trace.at(name); }
+  /// The final diagnostic output `key` of the controller in charge (summary.json "controller").
+  double diagnostic(const std::string& key) const {
+    return summary["controller"][key].as<double>();
+  }
 };
 
-/// Runs config/scenarios/citation_3211.yaml in process with the given `--set` assignments; throws
-/// if indisim does not exit 0. The wall-clock failure detection (timeouts.*, no number depends on
-/// it) is widened to 60 s, as these runs share the cores with builds. An indisim process killed by
-/// a signal is started again, at most twice: in-process runs occasionally die with SIGSEGV inside
-/// CVODE on the plant's dispatcher thread, whatever the configuration (a defect outside these
-/// tests, see docs/studies/seed000.md); a repeat gives the same numbers (principle 1 of
-/// DESIGN.md).
-inline CitationRun run_citation(std::vector<std::string> assignments) {
+/// Runs config/scenarios/citation_3211.yaml with the given `--set` assignments in `mode`
+/// (inprocess or processes); throws if indisim does not exit 0. The wall-clock failure detection
+/// (timeouts.*, no number depends on it) is widened to 60 s, as these runs share the cores with
+/// builds. A run is never repeated: a crash or a failure fails the test.
+inline CitationRun run_citation(std::vector<std::string> assignments,
+                                const std::string& mode = "inprocess") {
   for (const char* timeout : {"heartbeat_s", "step_s", "ready_s"})
     assignments.push_back(std::string("timeouts.") + timeout + "=60");
   static int serial = 0;
@@ -46,19 +48,10 @@ inline CitationRun run_citation(std::vector<std::string> assignments) {
       std::filesystem::temp_directory_path() /
       ("indisim_citation_reference_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
   std::string command = std::string(INDISIM_BINARY) + " run " + INDISIM_CONFIG_DIR +
-                        "/scenarios/citation_3211.yaml --mode inprocess --out " + out.string();
+                        "/scenarios/citation_3211.yaml --mode " + mode + " --out " + out.string();
   for (const auto& assignment : assignments) command += " --set '" + assignment + "'";
   command += " > " + (out.string() + ".log") + " 2>&1";
-  constexpr int kAttempts = 3;
-  int status = 0;
-  for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    status = std::system(command.c_str());
-    // Killed itself, or reported by sh as 128 + signal number.
-    const bool killed_by_signal =
-        WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
-    if (!killed_by_signal) break;
-  }
-  if (status != 0) throw std::runtime_error("indisim failed: " + command);
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("indisim failed: " + command);
   CitationRun run;
   run.summary = YAML::LoadFile((out / "summary.json").string());
   run.scenario = YAML::LoadFile((out / "scenario.yaml").string());

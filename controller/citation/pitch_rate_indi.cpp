@@ -1,0 +1,78 @@
+#include "controller/citation/pitch_rate_indi.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "controller/citation/fixed_vector_param.hpp"
+#include "controller/citation/signal_lookup.hpp"
+
+namespace indisim::controller::citation {
+namespace {
+
+constexpr const char* kType = "pitch_rate_indi";
+
+double period_in_seconds(const ControllerContext& context) {
+  if (context.period <= 0)
+    throw std::invalid_argument("pitch_rate_indi: control period must be > 0");
+  return ns_to_seconds(context.period);
+}
+
+}  // namespace
+
+PitchRateIndiParams load_pitch_rate_indi_params(const config::ParamReader& block) {
+  const PitchRateIndiParams defaults;
+  PitchRateIndiParams params;
+  params.K_p = block.real("K_p", defaults.K_p, {.unit = "1/s", .min = 0, .min_open = true});
+  params.G_hat_scale = read_fixed_vector<3>(block, "G_hat_scale", defaults.G_hat_scale,
+                                            {.min = 0, .min_open = true});
+  params.G_hat_scale_ramp = load_scale_ramp(block);
+  params.altitude =
+      block.real("altitude_m", defaults.altitude, {.unit = "m", .min = 0, .max = 11000});
+  params.min_airspeed = block.real("min_airspeed_m_s", defaults.min_airspeed,
+                                   {.unit = "m/s", .min = 0, .min_open = true});
+  return params;
+}
+
+PitchRateIndi::PitchRateIndi(const PitchRateIndiParams& params,
+                             const plant::citation::CitationParams& onboard_model,
+                             const ControllerContext& context)
+    : params_(params),
+      period_s_(period_in_seconds(context)),
+      density_(plant::citation::isa_density(params.altitude, onboard_model.atmosphere)),
+      effectiveness_(onboard_model, params.G_hat_scale),
+      q_measured_(require_signal(context.measured, "q", "measurement", kType)),
+      V_measured_(require_signal(context.measured, "V", "measurement", kType)),
+      delta_e_measured_(require_signal(context.measured, "delta_e", "measurement", kType)),
+      q_reference_(require_signal(context.references, "q", "reference", kType)),
+      delta_e_command_(require_signal(context.actuators, "delta_e", "actuator", kType)) {}
+
+double PitchRateIndi::mismatch(Nanoseconds t) const {
+  return params_.G_hat_scale(1) * params_.G_hat_scale_ramp.factor(t);
+}
+
+void PitchRateIndi::step(const ControllerInput& input, std::span<double> command) {
+  const auto& y = input.measured;
+  const double q = y[q_measured_];
+  if (input.step == 0) previous_q_ = q;  // q(t_-1) = q(t_0)
+  const double pitch_acceleration = (q - previous_q_) / period_s_;
+  previous_q_ = q;
+
+  const double airspeed = std::max(y[V_measured_], params_.min_airspeed);
+  // Entry (q, delta_e) of eq. (18), G_hat_scale included; the ramp factor multiplies it.
+  const double effectiveness =
+      params_.G_hat_scale_ramp.factor(input.t) * effectiveness_.at(density_, airspeed)(1, 1);
+  const double virtual_control = params_.K_p * (input.reference[q_reference_] - q);
+  const double elevator_command =
+      y[delta_e_measured_] + (virtual_control - pitch_acceleration) / effectiveness;
+
+  for (std::size_t i = 0; i < command.size(); ++i) command[i] = input.applied_command[i];
+  command[delta_e_command_] = elevator_command;
+}
+
+std::unique_ptr<Controller> make_pitch_rate_indi(const config::ParamReader& controller_block,
+                                                 const ControllerContext& context) {
+  const PitchRateIndiParams params = load_pitch_rate_indi_params(controller_block);
+  return std::make_unique<PitchRateIndi>(params, load_onboard_model(context, kType), context);
+}
+
+}  // namespace indisim::controller::citation
