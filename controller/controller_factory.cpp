@@ -23,8 +23,8 @@ const std::vector<TypeEntry>& types() {
   static const std::vector<TypeEntry> entries = [] {
     std::vector<TypeEntry> out = {
         {"linear", "indi", [](const config::ParamReader& block) { load_linear_indi_params(block); },
-         [](const config::ParamReader& block, const ControllerContext& context)
-             -> std::unique_ptr<Controller> {
+         [](const config::ParamReader& block,
+            const ControllerContext& context) -> std::unique_ptr<Controller> {
            return std::make_unique<LinearIndi>(load_linear_indi_params(block), context);
          }},
     };
@@ -46,8 +46,10 @@ const std::vector<TypeEntry>& types() {
     for (const auto& type : missile_controller_types()) {
       out.push_back({"missile", type,
                      [type](const config::ParamReader& block) {
-                       if (type == "indi_rate") load_indi_rate_params(block);
-                       else load_pi_incremental_params(block);
+                       if (type == "indi_rate")
+                         load_indi_rate_params(block);
+                       else
+                         load_pi_incremental_params(block);
                      },
                      [type](const config::ParamReader& block, const ControllerContext& context) {
                        return make_missile_controller(type, block, context);
