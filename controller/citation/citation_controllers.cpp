@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "plant/citation/citation_params.hpp"
+#include "controller/citation/control_effectiveness.hpp"
 
 namespace indisim::controller::citation {
 
@@ -27,18 +27,8 @@ std::unique_ptr<Controller> make_citation_controller(const std::string& type,
   if (const auto* pid = std::get_if<PidAttitudeParams>(&params)) {
     return std::make_unique<PidAttitudeController>(*pid, context);
   }
-  if (context.plant_block == nullptr) {
-    throw std::invalid_argument("Citation " + type +
-                                " controller needs the plant block for its on-board model");
-  }
-  // The plant loader records its keys here, not in the run's LoadContext: the plant node validates
-  // the plant block itself; this is only the controller's own reading of the model.
-  config::LoadContext model_reading;
-  const config::ParamReader plant_block(*context.plant_block, "plant", model_reading);
-  const plant::citation::CitationParams onboard_model =
-      plant::citation::load_citation_params(plant_block);
   return std::make_unique<IndiAttitudeController>(std::get<IndiAttitudeParams>(params),
-                                                  onboard_model, context);
+                                                  load_onboard_model(context, type), context);
 }
 
 }  // namespace indisim::controller::citation

@@ -38,6 +38,8 @@ plant::citation::CitationParams load_onboard_model(const ControllerContext& cont
     throw std::invalid_argument("Citation " + controller_type +
                                 " controller needs the plant block for its on-board model");
   }
+  // The plant loader records its keys here, not in the run's LoadContext: the plant node validates
+  // the plant block itself; this is only the controller's own reading of the model.
   config::LoadContext model_reading;
   return plant::citation::load_citation_params(
       config::ParamReader(*context.plant_block, "plant", model_reading));
