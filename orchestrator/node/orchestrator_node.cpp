@@ -52,10 +52,6 @@ struct OrchestratorNode::ActiveRun {
   std::map<std::string, ComponentSeen> components;  // expected components
   Clock::time_point configured_at, first_step_at, last_progress, ending_since;
   std::int64_t out_of_order = 0;
-  // The diagnostic outputs that came with the command of the last row written (its controller was
-  // in charge at that step).
-  std::vector<std::string> diagnostic_names;
-  std::vector<double> diagnostic_values;
   RunResult result;
 
   const std::string& active_at(std::int64_t step) const {
@@ -255,8 +251,6 @@ void OrchestratorNode::complete_rows(ActiveRun& run) {
                            slot.command);
     }
     run.scorer->add_row(slot.truth, run.reference_values);
-    run.diagnostic_names = slot.diagnostic_names;
-    run.diagnostic_values = slot.diagnostic_values;
     run.last_progress = Clock::now();
     ++run.next_row;
     if (slot.crashed) {
@@ -409,9 +403,15 @@ void OrchestratorNode::finish(ActiveRun& run, const std::string& status,
   for (std::size_t i = 0; i < s.truth.size(); ++i) {
     r.max_abs.emplace_back(s.truth[i].name, run.scorer->max_abs()[i]);
   }
+  // The diagnostic outputs that came with the command of the last row written (its controller was
+  // in charge at that step); only step next_row + 2 kLookahead + 1, never granted, would reuse it.
   r.controller.clear();
-  for (std::size_t i = 0; i < run.diagnostic_names.size() && i < run.diagnostic_values.size(); ++i)
-    r.controller.emplace_back(run.diagnostic_names[i], run.diagnostic_values[i]);
+  if (const ActiveRun::Slot* last = run.next_row > 0 ? &run.slot(run.next_row - 1) : nullptr;
+      last != nullptr && last->step == run.next_row - 1) {
+    for (std::size_t i = 0; i < last->diagnostic_names.size() && i < last->diagnostic_values.size();
+         ++i)
+      r.controller.emplace_back(last->diagnostic_names[i], last->diagnostic_values[i]);
+  }
   if (run.trace) {
     try {
       run.trace->close();
