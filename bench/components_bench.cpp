@@ -32,10 +32,11 @@ plant::PlantRunner make_runner(const orchestrator::Scenario& s) {
                             sensors.command, s.period, setup.output_step);
 }
 
-// One control period of plant integration (CVODE re-initialised for the new command) and output
-// sampling.
-void integrate_periods(benchmark::State& state, const std::string& file) {
-  const auto s = scenario_for(file, {});
+// One control period of plant integration (the solver restarted for the new command) and output
+// sampling; the counter gives the right-hand-side evaluations per period.
+void integrate_periods(benchmark::State& state, const std::string& file,
+                       const std::vector<std::string>& sets = {}) {
+  const auto s = scenario_for(file, sets);
   auto runner = make_runner(s);
   plant::TruthSegment segment;
   runner.initial_segment(segment);
@@ -47,6 +48,8 @@ void integrate_periods(benchmark::State& state, const std::string& file) {
     if (runner.step(k++, command, segment)) state.SkipWithError("integrator failed");
     benchmark::DoNotOptimize(segment.values.data());
   }
+  state.counters["rhs_per_period"] =
+      static_cast<double>(runner.integrator().rhs_evaluations()) / static_cast<double>(k);
 }
 void BM_PlantPeriodLinear(benchmark::State& state) {
   integrate_periods(state, "linear_siso.yaml");
@@ -54,8 +57,16 @@ void BM_PlantPeriodLinear(benchmark::State& state) {
 void BM_PlantPeriodCitation(benchmark::State& state) {
   integrate_periods(state, "citation_3211.yaml");
 }
+void BM_PlantPeriodCitationAdams(benchmark::State& state) {
+  integrate_periods(state, "citation_3211.yaml", {"plant.integrator.method=adams"});
+}
+void BM_PlantPeriodCitationDormandPrince(benchmark::State& state) {
+  integrate_periods(state, "citation_3211.yaml", {"plant.integrator.method=dormand_prince"});
+}
 BENCHMARK(BM_PlantPeriodLinear);
 BENCHMARK(BM_PlantPeriodCitation);
+BENCHMARK(BM_PlantPeriodCitationAdams);
+BENCHMARK(BM_PlantPeriodCitationDormandPrince);
 
 // The sensor emulator at one control instant with the full seed 000 Table 2 profile.
 void BM_SensorsPhlab(benchmark::State& state) {

@@ -8,7 +8,7 @@ namespace indisim::orchestrator {
 TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& truth,
                          const SignalLayout& references, const SignalLayout& measured,
                          const SignalLayout& actuators)
-    : path_(file.string()) {
+    : path_(file.string()), command_columns_(actuators.size()) {
   file_ = std::fopen(path_.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write " + path_);
   buffer_.resize(1 << 16);
@@ -21,10 +21,56 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& 
   for (const auto& s : actuators) header += "," + column_name(s, "_cmd");
   header += "\n";
   std::fputs(header.c_str(), file_);
+  formatter_ = std::thread([this] { format_blocks(); });
 }
 
 TraceWriter::~TraceWriter() {
-  if (file_ != nullptr) std::fclose(file_);
+  try {
+    close();
+  } catch (const std::exception&) {
+    // A trace abandoned without close() (the run failed): its write error no longer matters.
+  }
+}
+
+void TraceWriter::write_row(Nanoseconds t, std::span<const double> truth,
+                            std::span<const double> reference, std::span<const double> measured,
+                            std::span<const std::uint8_t> stale, std::span<const double> command) {
+  filling_.times.push_back(t);
+  for (const auto part : {truth, reference, measured, command}) {
+    filling_.values.insert(filling_.values.end(), part.begin(), part.end());
+  }
+  filling_.stale.insert(filling_.stale.end(), stale.begin(), stale.end());
+  if (filling_.times.size() == kRowsPerBlock) hand_over_filling_block();
+}
+
+void TraceWriter::hand_over_filling_block() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return queued_.size() < kQueuedBlocks; });
+  queued_.push_back(std::move(filling_));
+  filling_ = Block{};
+  if (!spare_.empty()) {
+    filling_ = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  changed_.notify_all();
+}
+
+void TraceWriter::format_blocks() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [this] { return !queued_.empty() || closing_; });
+    if (queued_.empty()) return;  // closing and nothing left
+    Block block = std::move(queued_.front());
+    queued_.erase(queued_.begin());
+    changed_.notify_all();
+    lock.unlock();
+    format(block);
+    block.times.clear();
+    block.values.clear();
+    block.stale.clear();
+    lock.lock();
+    spare_.push_back(std::move(block));
+  }
 }
 
 void TraceWriter::append(double value) {
@@ -34,21 +80,34 @@ void TraceWriter::append(double value) {
   line_.append(buffer, result.ptr);
 }
 
-void TraceWriter::write_row(Nanoseconds t, std::span<const double> truth,
-                            std::span<const double> reference, std::span<const double> measured,
-                            std::span<const std::uint8_t> stale, std::span<const double> command) {
-  line_ = format_seconds_exact(t);
-  for (const double v : truth) append(v);
-  for (const double v : reference) append(v);
-  for (const double v : measured) append(v);
-  for (const std::uint8_t v : stale) line_ += v ? ",1" : ",0";
-  for (const double v : command) append(v);
-  line_ += '\n';
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+void TraceWriter::format(const Block& block) {
+  const std::size_t rows = block.times.size();
+  const std::size_t doubles_per_row = block.values.size() / rows;
+  const std::size_t stale_per_row = block.stale.size() / rows;
+  // The command columns come after the stale flags in the file but last in the block.
+  const std::size_t before_stale = doubles_per_row - command_columns_;
+  for (std::size_t row = 0; row < rows; ++row) {
+    const double* values = block.values.data() + row * doubles_per_row;
+    line_ = format_seconds_exact(block.times[row]);
+    for (std::size_t i = 0; i < before_stale; ++i) append(values[i]);
+    for (std::size_t i = 0; i < stale_per_row; ++i) {
+      line_ += block.stale[row * stale_per_row + i] ? ",1" : ",0";
+    }
+    for (std::size_t i = before_stale; i < doubles_per_row; ++i) append(values[i]);
+    line_ += '\n';
+    std::fwrite(line_.data(), 1, line_.size(), file_);
+  }
 }
 
 void TraceWriter::close() {
   if (file_ == nullptr) return;
+  if (!filling_.times.empty()) hand_over_filling_block();
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  formatter_.join();
   const bool failed = std::ferror(file_) != 0;
   const bool close_failed = std::fclose(file_) != 0;
   file_ = nullptr;

@@ -1,13 +1,23 @@
-// trace.csv (DESIGN.md contract): row k holds the truth, measurement and reference at t_k and the command
-// computed at t_k and held on [t_k, t_k+1). Column `t` is printed exactly from ns with 9 decimals; then
-// <sig> (truth), <sig>_ref, <sig>_meas, <sig>_stale, <act>_cmd, each with its unit appended where it has
-// one. Doubles in shortest round-trip form. Rows are streamed: memory does not grow with the run.
+// trace.csv (DESIGN.md contract): row k holds the truth, measurement and reference at t_k and the
+// command computed at t_k and held on [t_k, t_k+1). Column `t` is printed exactly from ns with 9
+// decimals; then <sig> (truth), <sig>_ref, <sig>_meas, <sig>_stale, <act>_cmd, each with its unit
+// appended where it has one. Doubles in shortest round-trip form. Rows are streamed: memory does
+// not grow with the run.
+//
+// Formatting a row (about 70 doubles in shortest form) costs more than a Citation control step's
+// integration, so it runs on a thread of its own: write_row copies the values into a block, full
+// blocks go to the formatter thread, and the simulation thread never waits for text or disk unless
+// the formatter falls `kQueuedBlocks` blocks behind. The file's bytes are those of formatting in
+// order.
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/signals.hpp"
@@ -27,15 +37,38 @@ class TraceWriter {
   void write_row(Nanoseconds t, std::span<const double> truth, std::span<const double> reference,
                  std::span<const double> measured, std::span<const std::uint8_t> stale,
                  std::span<const double> command);
-  /// Flushes and closes; throws when the file could not be written completely.
+  /// Formats what is queued, flushes and closes; throws when the file could not be written
+  /// completely.
   void close();
 
  private:
+  // Rows as written: per row its time, then the doubles in column order and the stale flags.
+  struct Block {
+    std::vector<Nanoseconds> times;
+    std::vector<double> values;
+    std::vector<std::uint8_t> stale;
+  };
+  static constexpr std::size_t kRowsPerBlock = 64;
+  static constexpr std::size_t kQueuedBlocks = 16;
+
+  void hand_over_filling_block();
+  void format_blocks();
+  void format(const Block& block);
   void append(double value);
+
   std::FILE* file_ = nullptr;
   std::string path_;
-  std::string line_;
   std::vector<char> buffer_;
+  std::size_t command_columns_ = 0;
+  std::string line_;  // formatter thread only
+
+  Block filling_;  // simulation thread only
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Block> queued_;  // oldest first
+  std::vector<Block> spare_;   // formatted blocks kept for reuse: no allocation per block
+  bool closing_ = false;
+  std::thread formatter_;
 };
 
 }  // namespace indisim::orchestrator

@@ -1,4 +1,4 @@
-# Vehicle models, disturbances and the CVODE integrator: plain C++ and Eigen, no DDS.
+# Vehicle models, disturbances and the SUNDIALS integrator (CVODE, ARKODE): plain C++ and Eigen, no DDS.
 add_library(indisim_disturbances STATIC disturbances.cpp)
 target_link_libraries(indisim_disturbances PUBLIC indisim_common)
 
@@ -15,6 +15,6 @@ add_library(indisim_plant STATIC
 )
 target_link_libraries(indisim_plant PUBLIC
   indisim_common indisim_disturbances indisim_linear_model indisim_citation indisim_missile
-  indisim_sensors SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+  indisim_sensors SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 
 add_subdirectory(node)

@@ -1,5 +1,6 @@
 #include "plant/integrator.hpp"
 
+#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -10,39 +11,176 @@
 #include <stdexcept>
 
 namespace indisim::plant {
+namespace {
 
-struct Integrator::Solver {
-  SUNContext context = nullptr;
-  N_Vector y = nullptr;
-  void* cvode = nullptr;
-  SUNNonlinearSolver nonlinear = nullptr;
-  SUNMatrix matrix = nullptr;
-  SUNLinearSolver linear = nullptr;
-  bool initialised = false;
+void check(int flag, const char* what) {
+  if (flag < 0)
+    throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed (" + std::to_string(flag) +
+                             ")");
+}
 
-  ~Solver() {
-    if (cvode) CVodeFree(&cvode);
-    if (nonlinear) SUNNonlinSolFree(nonlinear);
-    if (linear) SUNLinSolFree(linear);
-    if (matrix) SUNMatDestroy(matrix);
-    if (y) N_VDestroy(y);
-    if (context) SUNContext_Free(&context);
+}  // namespace
+
+// What the integrator needs of a SUNDIALS package: start from a state, run to an output time
+// without passing the stop time, report its counters. Owns the context and the state vector.
+class Integrator::Solver {
+ public:
+  Solver(const PlantModel& model, const Eigen::VectorXd& command)
+      : model_(model), command_(command) {
+    check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
+    y_ = N_VNew_Serial(model.state_size(), context_);
+    if (y_ == nullptr) throw std::runtime_error("SUNDIALS: N_VNew_Serial failed");
   }
+  virtual ~Solver() {
+    N_VDestroy(y_);
+    SUNContext_Free(&context_);
+  }
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  Eigen::Map<Eigen::VectorXd> state() {
+    return {N_VGetArrayPointer(y_), static_cast<Eigen::Index>(model_.state_size())};
+  }
+  /// (Re)starts at t_s from state(): the held command may have jumped there.
+  virtual void start(double t_s) = 0;
+  /// Integrates to t_out_s, never stepping past t_stop_s; state() is then x(t_out_s). Returns the
+  /// package's flag (negative: failure) and sets t_reached_s.
+  virtual int evolve(double t_out_s, double t_stop_s, double& t_reached_s) = 0;
+  virtual std::string flag_name(int flag) const = 0;
+  // Counted here: the packages reset their own counters when re-initialised.
+  long rhs_evaluations() const { return rhs_evaluations_; }
+
+ protected:
+  static int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
+    auto* self = static_cast<Solver*>(user_data);
+    ++self->rhs_evaluations_;
+    const auto n = static_cast<Eigen::Index>(self->model_.state_size());
+    Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer(y), n);
+    Eigen::Map<Eigen::VectorXd> derivative(N_VGetArrayPointer(ydot), n);
+    self->model_.derivatives(t, state, self->command_, derivative);
+    return derivative.allFinite() ? 0 : 1;  // recoverable: the solver retries with a smaller step
+  }
+  const PlantModel& model_;
+  const Eigen::VectorXd& command_;
+  SUNContext context_ = nullptr;
+  N_Vector y_ = nullptr;
+  long rhs_evaluations_ = 0;
 };
 
 namespace {
 
-void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (" +
-                                         std::to_string(flag) + ")");
-}
+// CVODE: Adams-Moulton with fixed-point iteration, or BDF with Newton and a dense linear solver. A
+// multistep method: its history is only valid while the input is smooth, so a jump re-initialises
+// it (CVodeReInit), which restarts at order 1.
+class CvodeSolver final : public Integrator::Solver {
+ public:
+  CvodeSolver(const PlantModel& model, const Eigen::VectorXd& command,
+              const IntegratorParams& params)
+      : Solver(model, command), params_(params) {
+    cvode_ = CVodeCreate(params.method == IntegrationMethod::bdf ? CV_BDF : CV_ADAMS, context_);
+    if (cvode_ == nullptr) throw std::runtime_error("SUNDIALS: CVodeCreate failed");
+  }
+  ~CvodeSolver() override {
+    CVodeFree(&cvode_);
+    if (nonlinear_) SUNNonlinSolFree(nonlinear_);
+    if (linear_) SUNLinSolFree(linear_);
+    if (matrix_) SUNMatDestroy(matrix_);
+  }
+  void start(double t_s) override {
+    if (initialised_) {
+      check(CVodeReInit(cvode_, t_s, y_), "CVodeReInit");
+      return;
+    }
+    check(CVodeInit(cvode_, right_hand_side, t_s, y_), "CVodeInit");
+    check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
+    check(CVodeSStolerances(cvode_, params_.rtol, params_.atol), "CVodeSStolerances");
+    check(CVodeSetMaxNumSteps(cvode_, params_.max_internal_steps), "CVodeSetMaxNumSteps");
+    if (params_.max_step_s > 0)
+      check(CVodeSetMaxStep(cvode_, params_.max_step_s), "CVodeSetMaxStep");
+    if (params_.method == IntegrationMethod::bdf) {
+      const auto n = model_.state_size();
+      matrix_ = SUNDenseMatrix(n, n, context_);
+      linear_ = SUNLinSol_Dense(y_, matrix_, context_);
+      check(CVodeSetLinearSolver(cvode_, linear_, matrix_), "CVodeSetLinearSolver");
+    } else {
+      nonlinear_ = SUNNonlinSol_FixedPoint(y_, 0, context_);
+      check(CVodeSetNonlinearSolver(cvode_, nonlinear_), "CVodeSetNonlinearSolver");
+    }
+    initialised_ = true;
+  }
+  int evolve(double t_out_s, double t_stop_s, double& t_reached_s) override {
+    check(CVodeSetStopTime(cvode_, t_stop_s), "CVodeSetStopTime");
+    return CVode(cvode_, t_out_s, y_, &t_reached_s, CV_NORMAL);
+  }
+  std::string flag_name(int flag) const override { return CVodeGetReturnFlagName(flag); }
+
+ private:
+  IntegratorParams params_;
+  void* cvode_ = nullptr;
+  SUNNonlinearSolver nonlinear_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver linear_ = nullptr;
+  bool initialised_ = false;
+};
+
+// ARKODE ERKStep with the Dormand-Prince 5(4) table (Dormand & Prince 1980, J. Comp. Appl. Math.
+// 6). A one-step method keeps nothing that a jump invalidates except the right-hand side at the
+// current point, so a jump is an ERKStepReset: counters and the step-size history are kept (ARKODE
+// 5 manual, ERKStepReset), and the next step starts from the size the error controller last chose.
+class DormandPrinceSolver final : public Integrator::Solver {
+ public:
+  DormandPrinceSolver(const PlantModel& model, const Eigen::VectorXd& command,
+                      const IntegratorParams& params)
+      : Solver(model, command) {
+    erk_ = ERKStepCreate(right_hand_side, 0.0, y_, context_);
+    if (erk_ == nullptr) throw std::runtime_error("SUNDIALS: ERKStepCreate failed");
+    check(ERKStepSetUserData(erk_, this), "ERKStepSetUserData");
+    check(ERKStepSetTableNum(erk_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+    // Outputs inside a step (the 1 kHz truth grid) come from the cubic Hermite interpolant through
+    // the step's end values and slopes, which ARKODE already holds. The default degree 5 evaluates
+    // the right-hand side again at every output: twice the cost of a Citation period (20.4 against
+    // 10.5 evaluations, bench/components_bench.cpp). The cubic's error, h^4/384 max|y''''| with
+    // h <= 10 ms, is at most 2e-7 of the amplitude of the fastest state (the 13 rad/s actuator),
+    // four orders below seed 000 Table 2's smallest noise on it (tests/plant/integrator_test.cpp
+    // checks the bound). The state carried from period to period is the interpolant at its own
+    // node, the step end, so the integration error itself stays within rtol.
+    check(ERKStepSetInterpolantDegree(erk_, 3), "ERKStepSetInterpolantDegree");
+    check(ERKStepSStolerances(erk_, params.rtol, params.atol), "ERKStepSStolerances");
+    check(ERKStepSetMaxNumSteps(erk_, params.max_internal_steps), "ERKStepSetMaxNumSteps");
+    if (params.max_step_s > 0)
+      check(ERKStepSetMaxStep(erk_, params.max_step_s), "ERKStepSetMaxStep");
+  }
+  ~DormandPrinceSolver() override { ERKStepFree(&erk_); }
+  void start(double t_s) override { check(ERKStepReset(erk_, t_s, y_), "ERKStepReset"); }
+  int evolve(double t_out_s, double t_stop_s, double& t_reached_s) override {
+    check(ERKStepSetStopTime(erk_, t_stop_s), "ERKStepSetStopTime");
+    return ERKStepEvolve(erk_, t_out_s, y_, &t_reached_s, ARK_NORMAL);
+  }
+  std::string flag_name(int flag) const override { return ERKStepGetReturnFlagName(flag); }
+
+ private:
+  void* erk_ = nullptr;
+};
 
 }  // namespace
 
 IntegratorParams load_integrator_params(const config::ParamReader& block,
                                         const IntegratorParams& defaults) {
+  static const std::vector<std::pair<std::string, IntegrationMethod>> methods = {
+      {"adams", IntegrationMethod::adams},
+      {"bdf", IntegrationMethod::bdf},
+      {"dormand_prince", IntegrationMethod::dormand_prince}};
+  std::string fallback;
+  std::vector<std::string> names;
+  for (const auto& [name, method] : methods) {
+    names.push_back(name);
+    if (method == defaults.method) fallback = name;
+  }
   IntegratorParams p = defaults;
-  p.stiff = block.text("method", defaults.stiff ? "bdf" : "adams", {"adams", "bdf"}) == "bdf";
+  const std::string chosen = block.text("method", fallback, names);
+  for (const auto& [name, method] : methods) {
+    if (name == chosen) p.method = method;
+  }
   p.rtol = block.real("rtol", p.rtol, config::Spec{.min = 1e-14, .max = 1e-1});
   p.atol = block.real("atol", p.atol, config::Spec{.min = 1e-16, .max = 1e-1});
   p.max_step_s = block.real("max_step_s", p.max_step_s, config::Spec{.unit = "s", .min = 0});
@@ -52,55 +190,20 @@ IntegratorParams load_integrator_params(const config::ParamReader& block,
 }
 
 Integrator::Integrator(const PlantModel& model, IntegratorParams params)
-    : model_(model),
-      params_(params),
-      command_(model.initial_command()),
-      solver_(std::make_unique<Solver>()) {
-  const sunindextype n = model.state_size();
-  check(SUNContext_Create(nullptr, &solver_->context), "SUNContext_Create");
-  solver_->y = N_VNew_Serial(n, solver_->context);
-  if (solver_->y == nullptr) throw std::runtime_error("CVODE: N_VNew_Serial failed");
-  solver_->cvode = CVodeCreate(params.stiff ? CV_BDF : CV_ADAMS, solver_->context);
-  if (solver_->cvode == nullptr) throw std::runtime_error("CVODE: CVodeCreate failed");
+    : model_(model), params_(params), command_(model.initial_command()) {
+  if (params.method == IntegrationMethod::dormand_prince) {
+    solver_ = std::make_unique<DormandPrinceSolver>(model_, command_, params_);
+  } else {
+    solver_ = std::make_unique<CvodeSolver>(model_, command_, params_);
+  }
 }
 
 Integrator::~Integrator() = default;
 
-int Integrator::right_hand_side(double t, void* y, void* ydot, void* user_data) {
-  auto* self = static_cast<Integrator*>(user_data);
-  const auto n = self->model_.state_size();
-  Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer(static_cast<N_Vector>(y)), n);
-  Eigen::Map<Eigen::VectorXd> derivative(N_VGetArrayPointer(static_cast<N_Vector>(ydot)), n);
-  self->model_.derivatives(t, state, self->command_, derivative);
-  return derivative.allFinite() ? 0 : 1;  // recoverable: CVODE retries with a smaller step
-}
-
 void Integrator::reset(Nanoseconds t0, const Eigen::VectorXd& x0) {
   t_ = t0;
-  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(solver_->y), x0.size()) = x0;
-  Solver& s = *solver_;
-  const double t0_s = ns_to_seconds(t0);
-  if (!s.initialised) {
-    auto rhs = [](double t, N_Vector y, N_Vector ydot, void* data) {
-      return right_hand_side(t, y, ydot, data);
-    };
-    check(CVodeInit(s.cvode, rhs, t0_s, s.y), "CVodeInit");
-    check(CVodeSetUserData(s.cvode, this), "CVodeSetUserData");
-    check(CVodeSStolerances(s.cvode, params_.rtol, params_.atol), "CVodeSStolerances");
-    check(CVodeSetMaxNumSteps(s.cvode, params_.max_internal_steps), "CVodeSetMaxNumSteps");
-    if (params_.max_step_s > 0) check(CVodeSetMaxStep(s.cvode, params_.max_step_s), "CVodeSetMaxStep");
-    if (params_.stiff) {
-      s.matrix = SUNDenseMatrix(model_.state_size(), model_.state_size(), s.context);
-      s.linear = SUNLinSol_Dense(s.y, s.matrix, s.context);
-      check(CVodeSetLinearSolver(s.cvode, s.linear, s.matrix), "CVodeSetLinearSolver");
-    } else {
-      s.nonlinear = SUNNonlinSol_FixedPoint(s.y, 0, s.context);
-      check(CVodeSetNonlinearSolver(s.cvode, s.nonlinear), "CVodeSetNonlinearSolver");
-    }
-    s.initialised = true;
-  } else {
-    check(CVodeReInit(s.cvode, t0_s, s.y), "CVodeReInit");
-  }
+  solver_->state() = x0;
+  solver_->start(ns_to_seconds(t0));
   command_changed_ = false;
 }
 
@@ -116,28 +219,29 @@ void Integrator::hold_command(std::span<const double> command) {
 
 std::optional<std::string> Integrator::advance(Nanoseconds t_out, Nanoseconds t_stop,
                                                Eigen::Ref<Eigen::VectorXd> x_out) {
-  Solver& s = *solver_;
   if (command_changed_) {
-    // The input jumped at t_: restart the multistep history there (DESIGN.md SUNDIALS facts).
-    check(CVodeReInit(s.cvode, ns_to_seconds(t_), s.y), "CVodeReInit");
+    // The input jumped at t_ (DESIGN.md SUNDIALS facts).
+    solver_->start(ns_to_seconds(t_));
     ++reinitialisations_;
     command_changed_ = false;
   }
-  if (t_out == t_) {
-    x_out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y), x_out.size());
-    return std::nullopt;
+  if (t_out != t_) {
+    double t_reached = 0;
+    // state() receives x(t_out); after the call at t_stop it is the state the next interval starts
+    // from.
+    const int flag = solver_->evolve(ns_to_seconds(t_out), ns_to_seconds(t_stop), t_reached);
+    if (flag < 0) {
+      return "integration failed at t = " + config::format_double(t_reached) +
+             " s: " + solver_->flag_name(flag);
+    }
+    if (t_out == t_stop) t_ = t_stop;
   }
-  check(CVodeSetStopTime(s.cvode, ns_to_seconds(t_stop)), "CVodeSetStopTime");
-  double t_reached = 0;
-  // s.y receives x(t_out); after the call at t_stop it is the state the next interval starts from.
-  const int flag = CVode(s.cvode, ns_to_seconds(t_out), s.y, &t_reached, CV_NORMAL);
-  if (flag < 0) {
-    return std::string("CVODE failed at t = ") + config::format_double(t_reached) + " s: " +
-           CVodeGetReturnFlagName(flag);
-  }
-  x_out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y), x_out.size());
-  if (t_out == t_stop) t_ = t_stop;
+  x_out = solver_->state();
   return std::nullopt;
+}
+
+long Integrator::rhs_evaluations() const {
+  return solver_->rhs_evaluations();
 }
 
 }  // namespace indisim::plant

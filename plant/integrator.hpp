@@ -1,16 +1,24 @@
-// CVODE integration of a PlantModel between switching instants (DESIGN.md "SUNDIALS 6.4").
+// Integration of a PlantModel between switching instants (DESIGN.md "SUNDIALS 6.4").
 //
-// The command is held constant inside each call (zero-order hold). CVODE stops exactly at the interval end
-// (CVodeSetStopTime) and is re-initialised (CVodeReInit) only when the held command changed, i.e. when the
-// input jumped; otherwise it continues with its step-size history. Method and tolerances come from config:
-//   plant.integrator.method   adams (non-stiff, fixed-point iteration) | bdf (stiff, Newton, dense)
+// The command is held constant inside each call (zero-order hold). The solver stops exactly at the
+// interval end (stop time) and is restarted only when the held command changed, i.e. when the input
+// jumped; otherwise it continues with its step-size history. Method and tolerances from config:
+//   plant.integrator.method   adams: CVODE Adams-Moulton, fixed-point iteration (non-stiff)
+//                             bdf: CVODE BDF, Newton with a dense solver (stiff)
+//                             dormand_prince: ARKODE ERKStep, explicit Dormand-Prince 5(4), the
+//                               method of MATLAB's ode45 and Simulink's default solver (non-stiff)
 //   plant.integrator.rtol     relative tolerance
 //   plant.integrator.atol     absolute tolerance
 //   plant.integrator.max_step_s  largest internal step (0: unlimited)
+//   plant.integrator.max_internal_steps  internal steps allowed per call
+// Why a one-step method: the controller changes the command every period, and a multistep method
+// (Adams, BDF) loses its history at every jump and restarts at order 1 with a tiny step; an
+// explicit Runge-Kutta method has no history to lose and keeps its step size across the jump.
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -20,11 +28,13 @@
 
 namespace indisim::plant {
 
+enum class IntegrationMethod { adams, bdf, dormand_prince };
+
 struct IntegratorParams {
-  bool stiff = false;      // false: Adams-Moulton + fixed point; true: BDF + Newton with dense solver
-  double rtol = 1e-10;     // tight enough for the linear demo's 1e-7 exactness contract
+  IntegrationMethod method = IntegrationMethod::adams;
+  double rtol = 1e-10;  // tight enough for the linear demo's 1e-7 exactness contract
   double atol = 1e-12;
-  double max_step_s = 0;   // s, 0: unlimited
+  double max_step_s = 0;  // s, 0: unlimited
   long max_internal_steps = 100000;
 };
 
@@ -39,24 +49,26 @@ class Integrator {
   Integrator& operator=(const Integrator&) = delete;
 
   void reset(Nanoseconds t0, const Eigen::VectorXd& x0);
-  /// Sets the command held from now on; a change re-initialises the solver at the next advance.
+  /// Sets the command held from now on; a change restarts the solver at the next advance.
   void hold_command(std::span<const double> command);
   /// Integrates to `t_out` (<= `t_stop`, the end of the current hold interval) and writes x(t_out).
-  /// Returns an error text when CVODE fails (the caller decides between crash and failure).
+  /// Returns an error text when the solver fails (the caller decides between crash and failure).
   std::optional<std::string> advance(Nanoseconds t_out, Nanoseconds t_stop,
                                      Eigen::Ref<Eigen::VectorXd> x_out);
   const Eigen::VectorXd& command() const { return command_; }
   long reinitialisations() const { return reinitialisations_; }
+  /// Right-hand-side evaluations since construction: what the periods cost.
+  long rhs_evaluations() const;
+
+  class Solver;  // one per method family, in integrator.cpp
 
  private:
-  static int right_hand_side(double t, void* y, void* ydot, void* user_data);
   const PlantModel& model_;
   IntegratorParams params_;
   Eigen::VectorXd command_;
   bool command_changed_ = true;
   Nanoseconds t_ = 0;
   long reinitialisations_ = 0;
-  struct Solver;
   std::unique_ptr<Solver> solver_;
 };
 

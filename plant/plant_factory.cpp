@@ -25,11 +25,16 @@ const std::vector<ModelEntry>& models() {
          return std::make_unique<LinearModel>(load_linear_params(block));
        },
        IntegratorParams{}},
-      // The rigid-body plants are non-stiff: Adams with fixed-point iteration (DESIGN.md SUNDIALS facts).
+      // The rigid-body plants are non-stiff. The Citation's command jumps every period, which
+      // restarts Adams at order 1 each time (24.8 right-hand sides per 10 ms period);
+      // Dormand-Prince keeps its step across the jump (10.5 per period, half the time;
+      // bench/components_bench.cpp) and scores the 3211 scenario within 1e-8 of a 1e-12 reference,
+      // as Adams does.
       {"citation", [](const config::ParamReader& block) { citation::load_citation_params(block); },
-       citation::make_citation_model, IntegratorParams{false, 1e-8, 1e-10, 0, 100000}},
+       citation::make_citation_model,
+       IntegratorParams{IntegrationMethod::dormand_prince, 1e-8, 1e-10, 0, 100000}},
       {"missile", [](const config::ParamReader& block) { load_missile_params(block); },
-       make_missile_model, IntegratorParams{false, 1e-9, 1e-11, 0, 100000}},
+       make_missile_model, IntegratorParams{IntegrationMethod::adams, 1e-9, 1e-11, 0, 100000}},
   };
   return entries;
 }
@@ -75,8 +80,8 @@ PlantSetup build_plant(const config::ParamReader& plant_block, std::uint64_t run
                                  "plant.model " + setup.model_name);
   setup.integrator =
       load_integrator_params(plant_block.child("integrator"), entry->integrator_defaults);
-  const double output_rate = plant_block.real("output_rate_hz", 1000.0,
-                                              config::Spec{.unit = "Hz", .min = 1, .max = 1e6});
+  const double output_rate =
+      plant_block.real("output_rate_hz", 1000.0, config::Spec{.unit = "Hz", .min = 1, .max = 1e6});
   setup.output_step = static_cast<Nanoseconds>(std::llround(1e9 / output_rate));
   setup.disturbances = std::make_unique<Disturbances>(
       load_disturbance_params(plant_block.child("disturbances")), run_seed);

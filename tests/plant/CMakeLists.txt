@@ -1,3 +1,4 @@
 include(citation.cmake)
 include(missile.cmake)
 include(disturbances.cmake)
+include(integrator.cmake)

@@ -1,0 +1,114 @@
+// The plant integrator against the closed-form solution of the seed 000 linear plant (eqs.
+// (13)-(14), F = 2 1/s, K_u = 13 1/s) under a command that jumps at every 10 ms period: z = [x; u;
+// u_c] obeys z' = A z while u_c is held, so z(t + s) = exp(A s) z(t) (zero-order hold).
+#include "plant/integrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "plant/linear_model.hpp"
+
+namespace indisim::plant {
+namespace {
+
+constexpr Nanoseconds kPeriod = 10'000'000;  // ns
+constexpr int kPeriods = 200;
+
+// The command held on period k: a jump at every period, of both signs and varying size.
+double command_at(int k) {
+  return std::sin(0.7 * k) + 0.5 * ((k % 3) - 1);
+}
+
+struct ExactLinear {
+  LinearModel model{LinearParams{}};
+  Eigen::Matrix3d A;
+  ExactLinear() {
+    const LinearParams& p = model.params();
+    A << p.F(0, 0), p.G(0, 0), 0, 0, -p.K_u(0), p.K_u(0), 0, 0, 0;
+  }
+  // State [x; u] after `s` seconds from `state` with `command` held.
+  Eigen::Vector2d propagate(const Eigen::VectorXd& state, double command, double s) const {
+    const Eigen::Vector3d z(state(0), state(1), command);
+    return ((A * s).exp() * z).head<2>();
+  }
+};
+
+// Integrates kPeriods periods, each ended at the period end, with `outputs_per_period` outputs
+// (the last one at the period end); calls `check(k, start, t_offset_ns, x)` at every output.
+template <class Check>
+void integrate_periods(Integrator& integrator, const ExactLinear& plant, int outputs_per_period,
+                       Check&& check) {
+  Eigen::VectorXd x = plant.model.initial_state();
+  x << 0.1, 0.0;
+  integrator.reset(0, x);
+  for (int k = 0; k < kPeriods; ++k) {
+    const double u_c = command_at(k);
+    integrator.hold_command(std::span<const double>(&u_c, 1));
+    const Eigen::VectorXd start = x;
+    const Nanoseconds t_start = k * kPeriod;
+    for (int j = 1; j <= outputs_per_period; ++j) {
+      const Nanoseconds offset = kPeriod * j / outputs_per_period;
+      ASSERT_FALSE(integrator.advance(t_start + offset, t_start + kPeriod, x));
+      check(k, start, offset, x);
+    }
+  }
+}
+
+class EveryMethod : public ::testing::TestWithParam<IntegrationMethod> {};
+
+// Each method's period-end state matches exp(A T) applied to the period's start state and held
+// command within 1e-8 relative (tolerances rtol 1e-10, atol 1e-12, over a 10 ms period), with two
+// outputs inside each period as the plant runner asks for them: the held command, the restart at
+// each jump, the stop time at the period end and the state carried on (a step end, never an
+// interpolated value) are all right.
+TEST_P(EveryMethod, PeriodEndStateFollowsTheExactZeroOrderHoldSolutionAcrossJumps) {
+  const ExactLinear plant;
+  IntegratorParams params;
+  params.method = GetParam();
+  Integrator integrator(plant.model, params);
+  integrate_periods(
+      integrator, plant, 3,
+      [&](int k, const Eigen::VectorXd& start, Nanoseconds offset, const Eigen::VectorXd& x) {
+        if (offset != kPeriod) return;
+        const Eigen::Vector2d exact = plant.propagate(start, command_at(k), ns_to_seconds(offset));
+        for (int i = 0; i < 2; ++i) {
+          EXPECT_NEAR(x(i), exact(i), 1e-8 * std::max(1.0, std::abs(exact(i))))
+              << "state " << i << " period " << k;
+        }
+      });
+  EXPECT_EQ(integrator.reinitialisations(), kPeriods);  // every period jumps, the first from u0 = 0
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
+                         ::testing::Values(IntegrationMethod::adams, IntegrationMethod::bdf,
+                                           IntegrationMethod::dormand_prince));
+
+// Dormand-Prince outputs inside a step come from the cubic Hermite interpolant: each is within its
+// error bound h^4/384 max|z''''| of the exact solution, with h <= T (no step crosses a period end)
+// and z'''' = A^4 z, bounded here by |A^4| times the largest |z| of the run (about 3).
+TEST(DormandPrince, OutputsInsideAPeriodAreWithinTheCubicHermiteErrorBound) {
+  const ExactLinear plant;
+  IntegratorParams params;
+  params.method = IntegrationMethod::dormand_prince;
+  params.rtol = 1e-8;
+  params.atol = 1e-10;
+  Integrator integrator(plant.model, params);
+  const double T = ns_to_seconds(kPeriod);
+  Eigen::Matrix3d A4 = plant.A * plant.A * plant.A * plant.A;
+  const double bound = std::pow(T, 4) / 384 * A4.cwiseAbs().rowwise().sum().maxCoeff() * 3.0;
+  double largest_error = 0;
+  integrate_periods(
+      integrator, plant, 3,
+      [&](int k, const Eigen::VectorXd& start, Nanoseconds offset, const Eigen::VectorXd& x) {
+        const Eigen::Vector2d exact = plant.propagate(start, command_at(k), ns_to_seconds(offset));
+        largest_error = std::max(largest_error, (x - exact).cwiseAbs().maxCoeff());
+      });
+  EXPECT_LT(largest_error, bound);
+  EXPECT_GT(largest_error, 0.0);  // outputs inside a step are interpolated, not step ends
+}
+
+}  // namespace
+}  // namespace indisim::plant
