@@ -3,10 +3,12 @@
 // hops).
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <vector>
 
 #include "controller/controller_factory.hpp"
 #include "orchestrator/scenario.hpp"
+#include "orchestrator/trace_writer.hpp"
 #include "plant/plant_factory.hpp"
 #include "plant/plant_runner.hpp"
 #include "sensors/sensor_emulator.hpp"
@@ -57,16 +59,14 @@ void BM_PlantPeriodLinear(benchmark::State& state) {
 void BM_PlantPeriodCitation(benchmark::State& state) {
   integrate_periods(state, "citation_3211.yaml");
 }
+// The Citation with the CVODE Adams method instead of its default Dormand-Prince: what the one-step
+// method saves when the command jumps every period.
 void BM_PlantPeriodCitationAdams(benchmark::State& state) {
   integrate_periods(state, "citation_3211.yaml", {"plant.integrator.method=adams"});
-}
-void BM_PlantPeriodCitationDormandPrince(benchmark::State& state) {
-  integrate_periods(state, "citation_3211.yaml", {"plant.integrator.method=dormand_prince"});
 }
 BENCHMARK(BM_PlantPeriodLinear);
 BENCHMARK(BM_PlantPeriodCitation);
 BENCHMARK(BM_PlantPeriodCitationAdams);
-BENCHMARK(BM_PlantPeriodCitationDormandPrince);
 
 // The sensor emulator at one control instant with the full seed 000 Table 2 profile.
 void BM_SensorsPhlab(benchmark::State& state) {
@@ -122,6 +122,27 @@ void BM_CitationController(benchmark::State& state, const std::string& type) {
 BENCHMARK_CAPTURE(BM_CitationController, indi, std::string("indi"));
 BENCHMARK_CAPTURE(BM_CitationController, indi_plus, std::string("indi_plus"));
 BENCHMARK_CAPTURE(BM_CitationController, pid, std::string("pid"));
+
+// Formatting and writing one Citation trace row. This runs on the trace writer's own thread, beside
+// the simulation; the simulation thread only copies the row (the loop waits for the formatter when
+// it is 16 blocks behind, so the time per iteration is the formatter's).
+void BM_TraceRowCitation(benchmark::State& state) {
+  const auto s = scenario_for("citation_3211.yaml", {});
+  const auto file = std::filesystem::temp_directory_path() / "indisim_bench_trace.csv";
+  orchestrator::TraceWriter writer(file, s.truth, s.references, s.truth, s.actuators);
+  std::vector<double> truth = s.initial_truth;
+  const std::vector<double> reference(s.references.size(), 0.1);
+  const std::vector<std::uint8_t> stale(truth.size(), 0);
+  const std::vector<double> command(s.actuators.size(), 0.01);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    truth[0] += 1e-3;  // values of full precision, as a run's are
+    writer.write_row(k++ * s.period, truth, reference, truth, stale, command);
+  }
+  writer.close();
+  std::filesystem::remove(file);
+}
+BENCHMARK(BM_TraceRowCitation);
 
 }  // namespace
 

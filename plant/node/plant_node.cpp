@@ -165,7 +165,6 @@ void PlantNode::on_command(const ActuatorCommand& command) {
   }
   pending.step = expected;
   pending.values.assign(command.values().begin(), command.values().end());
-  if (command.controller() == run.active_at(expected)) ++run.counters.frames_in;
   advance(key, run);
 }
 
@@ -178,6 +177,9 @@ void PlantNode::advance(const dds::RunKey& key, Run& run) {
     const std::int64_t k = run.next_frame - 1;
     auto pending = run.pending.find(run.active_at(k));
     if (pending == run.pending.end() || pending->second.step != k) return;
+    // Counted when integrated: the last step's command, held after the last row, never is, and it
+    // may arrive before or after RUN_END (another writer), so counting arrivals would race.
+    ++run.counters.frames_in;
     run.command = pending->second.values;
     failure = run.runner->step(k, run.command, run.segment);
   }

@@ -10,20 +10,23 @@
 namespace indisim::test {
 namespace {
 
+// The plant integrates the commands of steps 0..N-2; the last one is held after the last row.
 void expect_exact_lockstep(const std::string& summary, long long steps, const std::string& label) {
   const auto counters = lockstep_counters(summary);
-  for (const char* component : {"plant", "sensors", "controller:controller", "orchestrator"}) {
+  for (const std::string component :
+       {"plant", "sensors", "controller:controller", "orchestrator"}) {
     ASSERT_TRUE(counters.count(component)) << label << ": no counters for " << component << "\n"
                                            << summary;
     const auto& c = counters.at(component);
-    EXPECT_EQ(c.frames_in, steps) << label << " " << component;
+    EXPECT_EQ(c.frames_in, component == "plant" ? steps - 1 : steps) << label << " " << component;
     EXPECT_EQ(c.out_of_order, 0) << label << " " << component;
     EXPECT_EQ(c.foreign, 0) << label << " " << component;
   }
 }
 
-// 1.5 s at T = 0.01 s is 150 steps: each of the four components took in exactly 150 frames, none
-// out of order or from another run, whether they are four processes or one.
+// 1.5 s at T = 0.01 s is 150 steps: each of the four components took in exactly 150 frames (the
+// plant integrated 149 commands), none out of order or from another run, whether they are four
+// processes or one.
 TEST(Lockstep, EveryComponentSeesEachStepOnceInOrderInBothModes) {
   TempDir dir;
   for (const std::string mode : {"processes", "inprocess"}) {
