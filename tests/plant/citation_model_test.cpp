@@ -300,6 +300,47 @@ TEST(CitationActuators, FirstOrderLagWithRateAndPositionLimits) {
   EXPECT_NEAR(later[kDeltaR], 0.01 * (1.0 - std::exp(-1.0)), 1e-6);
 }
 
+// `actuators.model: ideal` (seed 003 section V's ideal actuators): the aerodynamics see the command
+// itself, clipped to the travel, at once. So the ideal plant's derivatives equal those of the
+// first-order plant whose surface states already sit at the clipped command, the surface states do
+// not move, and the measured surface positions are the clipped command.
+TEST(CitationActuators, IdealSurfacesAreTheClippedCommandWithoutLag) {
+  CitationParams ideal_params;
+  ideal_params.actuators.ideal = true;
+  const CitationModel ideal(ideal_params, nullptr);
+  const CitationModel lagged(CitationParams{}, nullptr);
+  Eigen::VectorXd command = ideal.initial_command();
+  command[kCmdDeltaA] += 0.02;
+  command[kCmdDeltaE] = 1.0;  // beyond the travel
+  command[kCmdDeltaR] -= 0.01;
+  const auto& limits = ideal_params.actuators;
+  const Eigen::Vector3d clipped(
+      std::clamp(command[kCmdDeltaA], limits.delta_a.min, limits.delta_a.max),
+      std::clamp(command[kCmdDeltaE], limits.delta_e.min, limits.delta_e.max),
+      std::clamp(command[kCmdDeltaR], limits.delta_r.min, limits.delta_r.max));
+  ASSERT_LT(clipped[1], command[kCmdDeltaE]);
+
+  const Eigen::VectorXd x = ideal.initial_state();
+  Eigen::VectorXd x_lagged = lagged.initial_state();
+  x_lagged.segment<3>(kDeltaA) = clipped;
+  Eigen::VectorXd xdot_ideal(ideal.state_size()), xdot_lagged(lagged.state_size());
+  ideal.derivatives(0.0, x, command, xdot_ideal);
+  lagged.derivatives(0.0, x_lagged, clipped, xdot_lagged);
+  EXPECT_EQ(xdot_ideal.segment<3>(kDeltaA), Eigen::Vector3d::Zero());
+  for (int i = 0; i < kStateSize; ++i) {
+    if (i >= kDeltaA && i <= kDeltaR) continue;
+    EXPECT_NEAR(xdot_ideal[i], xdot_lagged[i], 1e-12 * std::max(1.0, std::abs(xdot_lagged[i])))
+        << "state " << i;
+  }
+  EXPECT_NE(xdot_ideal[kQ], 0.0);  // the elevator step acts on the pitch rate at once
+
+  Eigen::VectorXd y(static_cast<Eigen::Index>(ideal.truth_signals().size()));
+  ideal.outputs(0.0, x, command, y);
+  EXPECT_EQ(y[truth_index(ideal, "delta_a")], clipped[0]);
+  EXPECT_EQ(y[truth_index(ideal, "delta_e")], clipped[1]);
+  EXPECT_EQ(y[truth_index(ideal, "delta_r")], clipped[2]);
+}
+
 // The airspeed-hold loop: 1 m/s below the reference the integrator grows at ki and the thrust at kp
 // / tau.
 TEST(CitationThrust, SpeedErrorDrivesIntegratorAndThrustLag) {
