@@ -33,6 +33,7 @@ StoredRun make_run(std::uint64_t index, double total) {
   run.varied = {{"controller.K_x", std::to_string(index % 2)}, {"plant.G", "1.5"}};
   run.steps = 1000;
   run.metrics = {{"rms.total", total}, {"rms.x", total}, {"max_abs.x", 1.25}, {"max_abs.u", NAN}};
+  run.diagnostics = {{"rate_lag_samples", 3.0 + static_cast<double>(index)}, {"gain", 0.5}};
   run.wall_time_s = 0.5;
   run.startup_s = 0.25;
   run.build = "test";
@@ -41,7 +42,7 @@ StoredRun make_run(std::uint64_t index, double total) {
 }
 
 // A committed row survives closing and reopening the store, field for field (NaN comes back as
-// NaN).
+// NaN), with the controller's diagnostic outputs in their order.
 TEST_F(StoreDir, RowsSurviveReopening) {
   {
     ResultStore store(dir_);
@@ -60,6 +61,7 @@ TEST_F(StoreDir, RowsSurviveReopening) {
   ASSERT_EQ(rows[0].metrics.size(), 4u);
   EXPECT_EQ(rows[0].metrics[0], expected.metrics[0]);
   EXPECT_TRUE(std::isnan(rows[0].metrics[3].second));
+  EXPECT_EQ(rows[0].diagnostics, expected.diagnostics);
   EXPECT_EQ(store.meta("sweep_keys").value_or(""), "controller.K_x\n");
   EXPECT_EQ(store.indices(), (std::set<std::uint64_t>{3}));
 }
