@@ -12,7 +12,8 @@
      status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters).
      Every topic is keyed by (session, run): resource limits are unlimited (0), because Fast DDS's default
      of 10 instances would refuse the eleventh run a set of processes serves; nodes unregister a run's
-     instances when it ends, so memory stays bounded. -->
+     instances after it ended, once the writer has nothing unacknowledged (dds::Writer::forget says
+     why not earlier), so memory stays bounded. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <participant profile_name="indisim_participant">

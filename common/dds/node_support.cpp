@@ -63,6 +63,13 @@ void StatusReporter::update(const RunKey& key, ComponentState state, std::int64_
   status.frames_foreign(counters.foreign);
   status.reason(reason);
   publish_locked(status);
+  if (state == COMPONENT_DONE || state == COMPONENT_FAILED) {
+    // Final: published once, reliably and TRANSIENT_LOCAL, and the orchestrator stops watching
+    // heartbeats when it has it. Left in the heartbeat, every ended run of a lane was republished
+    // every 250 ms for the rest of the batch.
+    writer_.forget(status);
+    statuses_.erase(key);
+  }
 }
 
 void StatusReporter::progress(const RunKey& key, std::int64_t step, std::int64_t t_ns,
@@ -75,11 +82,6 @@ void StatusReporter::progress(const RunKey& key, std::int64_t step, std::int64_t
   found->second.frames_in(counters.frames_in);
   found->second.frames_out_of_order(counters.out_of_order);
   found->second.frames_foreign(counters.foreign);
-}
-
-void StatusReporter::forget(const RunKey& key) {
-  std::lock_guard lock(mutex_);
-  statuses_.erase(key);
 }
 
 void StatusReporter::tick_loop() {
@@ -104,6 +106,7 @@ void StatusReporter::heartbeat_loop() {
         // A heartbeat that cannot be written is a silence the orchestrator will notice.
       }
     }
+    writer_.forget_acknowledged();
   }
 }
 

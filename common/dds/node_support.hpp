@@ -58,7 +58,8 @@ struct LockstepCounters {
   std::int64_t foreign = 0;
 };
 
-/// Publishes the component's status per run, immediately on change and as a heartbeat every 250 ms.
+/// Publishes the component's status per run, immediately on change and as a heartbeat every 250 ms
+/// until the run's final state (DONE or FAILED), which is published once.
 /// The heartbeat has a thread of its own that takes no lock but the reporter's: a component busy
 /// for long inside a step (holding its node's lock) still answers, so only a real hang goes silent.
 class StatusReporter {
@@ -75,7 +76,6 @@ class StatusReporter {
   /// Progress only (no immediate publication): the heartbeat carries it.
   void progress(const RunKey& key, std::int64_t step, std::int64_t t_ns,
                 const LockstepCounters& counters);
-  void forget(const RunKey& key);
 
  private:
   void publish_locked(ComponentStatus& status);

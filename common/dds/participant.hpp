@@ -118,9 +118,36 @@ class Writer {
       throw std::runtime_error("DDS write failed on " + writer_->get_topic()->get_name());
     }
   }
-  /// Unregisters the instance (key fields of `sample`): a run that ended holds no writer memory.
-  void forget(Sample& sample) {
-    writer_->unregister_instance(&sample, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  /// Unregisters the instance (key fields of `sample`) of a run that ended, so it holds no writer
+  /// memory, as soon as every sample written so far is acknowledged: now, or at a later
+  /// forget_acknowledged(). Unregistering earlier breaks Fast DDS 2.9.1 when other instances are
+  /// in flight on the same writer (R runs per lane): once the unregistration is acknowledged, the
+  /// writer drops all the instance's samples at once (remove_instance_changes, from inside its walk
+  /// over the acknowledged samples, StatefulWriter::check_acked_status), and some samples of the
+  /// other instances interleaved with them are never removed from its history. Every heartbeat
+  /// then sends GAPs for all the holes between them and the newest sample, which each reader
+  /// processes one sequence number at a time, so every round of R runs is slower than the one
+  /// before until heartbeats are missed. With nothing unacknowledged, the unregistration is the
+  /// only sample of its instance left in the history.
+  /// Not thread-safe, like write(): the caller serialises the calls.
+  void forget(const Sample& sample) {
+    const auto handle = writer_->lookup_instance(&sample);
+    if (handle != eprosima::fastrtps::rtps::c_InstanceHandle_Unknown) retired_.push_back(handle);
+    forget_acknowledged();
+  }
+  /// Unregisters the instances forget() holds if every sample written so far is acknowledged
+  /// (never waits).
+  void forget_acknowledged() {
+    if (retired_.empty() || writer_->wait_for_acknowledgments(
+                                eprosima::fastrtps::Duration_t(0, 0)) != ReturnCode_t::RETCODE_OK) {
+      return;
+    }
+    Sample key;
+    for (const auto& handle : retired_) {
+      if (writer_->get_key_value(&key, handle) == ReturnCode_t::RETCODE_OK)
+        writer_->unregister_instance(&key, handle);
+    }
+    retired_.clear();
   }
   int matched_readers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
@@ -131,6 +158,7 @@ class Writer {
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> retired_;  // ended, still registered
 };
 
 /// A typed reader whose samples are handed to `on_sample` through the dispatcher.

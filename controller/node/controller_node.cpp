@@ -50,6 +50,8 @@ void ControllerNode::check_readiness() {
   // The matched counts are read without holding mutex_: Fast DDS holds a reader's lock while it
   // calls the listener, which takes mutex_, so taking them in the other order here could deadlock.
   std::lock_guard lock(mutex_);
+  // This tick also unregisters the ended runs once the writer has nothing unacknowledged.
+  command_writer_.forget_acknowledged();
   for (auto& [key, run] : runs_) {
     if (run->ready || !matched) continue;
     run->ready = true;

@@ -1,5 +1,6 @@
-// `indisim batch` end to end: lanes do not change results, every row repeats alone, a killed batch
-// resumes to every run exactly once, a killed component fails only its run, bad input exits 2.
+// `indisim batch` end to end: lanes and runs per lane do not change results, every row repeats
+// alone, a killed batch resumes to every run exactly once, a killed component fails only its run,
+// bad input exits 2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -163,21 +164,27 @@ TEST(Batch, SigintKeepsCommittedRowsAndLeavesNoProcess) {
   EXPECT_NE(again.standard_error.find("--resume"), std::string::npos) << again.standard_error;
 }
 
-// One lane's processes serve four runs of one session at once and then in turn: every run
-// completes.
-TEST(Batch, ComponentNodesServeSeveralRunsInOneSession) {
+// One lane's processes serve four runs of one session at once, 40 runs of 1000 steps, and give the
+// rows of one run at a time (timing and build aside), every run completed: ended runs leave nothing
+// behind that slows the next rounds (unregistered while other runs were in flight, they left
+// samples in the writers' histories whose GAPs grew every round until heartbeats were missed).
+TEST(Batch, FourRunsAtOnceOnOneLaneGiveTheRowsOfOneAtATime) {
   TempDir dir;
-  const auto file = write_batch(dir.path(), 1, 2.0);  // 5 runs
+  const auto file = write_batch(dir.path(), 8, 10.0);  // 40 runs
+  std::map<std::string, std::map<std::string, Row>> rows;
   for (const std::string per_lane : {"4", "1"}) {
     const fs::path out = dir / ("r" + per_lane);
     const auto result =
         run_batch(file, out, {"--lanes", "1", "--runs-per-lane", per_lane}, dir / "log", 120);
     ASSERT_EQ(result.exit_code, 0) << result.standard_error;
-    for (const auto& [run_id, row] : stable_rows(out / "results.csv")) {
+    rows[per_lane] = stable_rows(out / "results.csv");
+    for (const auto& [run_id, row] : rows[per_lane]) {
       EXPECT_EQ(row.at("status"), "completed")
           << "R=" << per_lane << " run " << run_id << ": " << row.at("reason");
     }
   }
+  EXPECT_EQ(rows["4"].size(), 40u);
+  EXPECT_EQ(rows["4"], rows["1"]);
 }
 
 // Bad batch files exit 2 before anything runs, naming the key path.
