@@ -68,9 +68,10 @@ BENCHMARK(BM_PlantPeriodLinear);
 BENCHMARK(BM_PlantPeriodCitation);
 BENCHMARK(BM_PlantPeriodCitationAdams);
 
-// The sensor emulator at one control instant with the full seed 000 Table 2 profile.
-void BM_SensorsPhlab(benchmark::State& state) {
-  const auto s = scenario_for("citation_3211.yaml", {"sensors.profile=phlab"});
+// The sensor emulator at one control instant with a sensor profile: the Citation scenario's default
+// (ideal) or the full seed 000 Table 2 profile (phlab).
+void BM_CitationSensors(benchmark::State& state, const std::string& profile) {
+  const auto s = scenario_for("citation_3211.yaml", {"sensors.profile=" + profile});
   config::LoadContext context;
   const config::ParamReader root(s.root, "", context);
   sensors::SensorEmulator emulator(
@@ -96,7 +97,8 @@ void BM_SensorsPhlab(benchmark::State& state) {
     benchmark::DoNotOptimize(values.data());
   }
 }
-BENCHMARK(BM_SensorsPhlab);
+BENCHMARK_CAPTURE(BM_CitationSensors, ideal, std::string("ideal"));
+BENCHMARK_CAPTURE(BM_CitationSensors, phlab, std::string("phlab"));
 
 // One control-law evaluation of each Citation controller type.
 void BM_CitationController(benchmark::State& state, const std::string& type) {
