@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace indisim::plant {
@@ -166,21 +167,13 @@ class DormandPrinceSolver final : public Integrator::Solver {
 
 IntegratorParams load_integrator_params(const config::ParamReader& block,
                                         const IntegratorParams& defaults) {
-  static const std::vector<std::pair<std::string, IntegrationMethod>> methods = {
-      {"adams", IntegrationMethod::adams},
-      {"bdf", IntegrationMethod::bdf},
-      {"dormand_prince", IntegrationMethod::dormand_prince}};
-  std::string fallback;
-  std::vector<std::string> names;
-  for (const auto& [name, method] : methods) {
-    names.push_back(name);
-    if (method == defaults.method) fallback = name;
-  }
+  // In IntegrationMethod's order.
+  static const std::vector<std::string> methods = {"adams", "bdf", "dormand_prince"};
   IntegratorParams p = defaults;
-  const std::string chosen = block.text("method", fallback, names);
-  for (const auto& [name, method] : methods) {
-    if (name == chosen) p.method = method;
-  }
+  const std::string chosen =
+      block.text("method", methods[static_cast<std::size_t>(defaults.method)], methods);
+  p.method = static_cast<IntegrationMethod>(std::find(methods.begin(), methods.end(), chosen) -
+                                            methods.begin());
   p.rtol = block.real("rtol", p.rtol, config::Spec{.min = 1e-14, .max = 1e-1});
   p.atol = block.real("atol", p.atol, config::Spec{.min = 1e-16, .max = 1e-1});
   p.max_step_s = block.real("max_step_s", p.max_step_s, config::Spec{.unit = "s", .min = 0});

@@ -28,7 +28,7 @@
 
 namespace indisim::plant {
 
-enum class IntegrationMethod { adams, bdf, dormand_prince };
+enum class IntegrationMethod { adams, bdf, dormand_prince };  // the names of load_integrator_params
 
 struct IntegratorParams {
   IntegrationMethod method = IntegrationMethod::adams;

@@ -97,7 +97,7 @@ TEST(DormandPrince, OutputsInsideAPeriodAreWithinTheCubicHermiteErrorBound) {
   params.atol = 1e-10;
   Integrator integrator(plant.model, params);
   const double T = ns_to_seconds(kPeriod);
-  Eigen::Matrix3d A4 = plant.A * plant.A * plant.A * plant.A;
+  const Eigen::Matrix3d A4 = plant.A * plant.A * plant.A * plant.A;
   const double bound = std::pow(T, 4) / 384 * A4.cwiseAbs().rowwise().sum().maxCoeff() * 3.0;
   double largest_error = 0;
   integrate_periods(
