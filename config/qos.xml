@@ -1,19 +1,28 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- indisim QoS: one profile per traffic class, loaded explicitly (never from the working directory).
      participant: lease 2 s, announcements every 0.5 s, so a dead process is noticed within seconds.
-     step:    lockstep data (truth, measurement, command, grants): RELIABLE, VOLATILE, KEEP_LAST 64 per
-              instance (the orchestrator never grants more than 32 steps ahead, so nothing is overwritten),
-              heartbeat 50 ms so one lost packet costs 50 ms, not 3 s; synchronous publication.
+     step:    lockstep data (truth, measurement, command frames, grants): RELIABLE, VOLATILE, KEEP_ALL,
+              heartbeat 50 ms so one lost packet costs 50 ms, not 3 s; synchronous publication. The
+              frames of a session travel in one instance (each sample holds the runs that advanced
+              together), so no per-instance depth can bound them: KEEP_ALL keeps every sample until
+              each reader acknowledged it (at most the lookahead of 32 steps per run is outstanding).
+              nackSupressionDuration 50 ms: after each sample the writer arms a per-reader timer that
+              ends the sample's UNDERWAY state (NACKs for it are ignored until then); with the default
+              0 the timer fires at once, so every sample woke the event thread once per reader (7 500
+              wake-ups a second per node, a tenth of a core each on these VMs). Armed for 50 ms it
+              covers every sample written meanwhile. A lost sample is then repaired after at most
+              about 100 ms instead of 50 (the suppression plus the next heartbeat); shared memory
+              loses none.
      step_local: the same traffic when every component is in one process (indisim run --mode inprocess):
               Fast DDS then delivers each sample synchronously inside write(), so nothing can be lost,
               and BEST_EFFORT skips the reliable writer/reader proxies, whose bookkeeping costs about ten
               system calls per sample on these machines. Never used between processes.
      control: run control and summaries: RELIABLE, TRANSIENT_LOCAL (late joiners get the run), KEEP_LAST 8.
      status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters).
-     Every topic is keyed by (session, run): resource limits are unlimited (0), because Fast DDS's default
-     of 10 instances would refuse the eleventh run a set of processes serves; nodes unregister a run's
-     instances after it ended, once the writer has nothing unacknowledged (dds::Writer::forget says
-     why not earlier), so memory stays bounded. -->
+     Control, status and grants are keyed by (session, run), the frames by session: resource limits are
+     unlimited (0), because Fast DDS's default of 10 instances would refuse the eleventh run a set of
+     processes serves; nodes unregister a run's status instances after it ended, once the writer has
+     nothing unacknowledged (dds::Writer::forget says why not earlier), so memory stays bounded. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <participant profile_name="indisim_participant">
@@ -29,7 +38,7 @@
 
     <data_writer profile_name="step">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances>
           <max_samples_per_instance>0</max_samples_per_instance>
@@ -41,12 +50,13 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <times>
+        <nackSupressionDuration><sec>0</sec><nanosec>50000000</nanosec></nackSupressionDuration>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
     <data_reader profile_name="step">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances>
           <max_samples_per_instance>0</max_samples_per_instance>
@@ -60,7 +70,7 @@
 
     <data_writer profile_name="step_local">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances>
           <max_samples_per_instance>0</max_samples_per_instance>
@@ -74,7 +84,7 @@
     </data_writer>
     <data_reader profile_name="step_local">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances>
           <max_samples_per_instance>0</max_samples_per_instance>

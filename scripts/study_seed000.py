@@ -40,9 +40,9 @@ def main():
     parser.add_argument("--indisim", type=pathlib.Path, default=REPO / "build" / "bin" / "indisim")
     parser.add_argument("--out", type=pathlib.Path, default=REPO / "build" / "study-seed000")
     parser.add_argument("--lanes", type=int, default=2, help="indisim batch --lanes")
-    # One run per lane message: with 4 the lanes stalled on the loaded machine
-    # (docs/studies/seed000.md, "Known problems").
-    parser.add_argument("--runs-per-lane", type=int, default=1, help="indisim batch --runs-per-lane")
+    # Eight runs per lane travel as one wave (one sample per hop): about four times the runs per
+    # second of one, with the same numbers (docs/studies/seed000.md).
+    parser.add_argument("--runs-per-lane", type=int, default=8, help="indisim batch --runs-per-lane")
     parser.add_argument("--plot", action="store_true", help="then run scripts/plot_seed000.py")
     args = parser.parse_args()
     files = args.batch_files or sorted((REPO / "config" / "studies").glob("seed000_*.yaml"))

@@ -3,7 +3,7 @@
 // failing on error, with SKIP_DEFAULT_XML so a stray DEFAULT_FASTRTPS_PROFILES.xml is never picked
 // up).
 //
-// Topic names are the snake_case of the IDL type name (TruthFrame -> truth_frame).
+// Topic names are the snake_case of the IDL type name (TruthFrames -> truth_frames).
 //
 // Discovery: multicast by default; where multicast does not reach (no default route, clouds,
 // containers) initial peers or a Fast DDS Discovery Server client, chosen by the environment of the
@@ -24,6 +24,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -161,14 +162,61 @@ class Writer {
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> retired_;  // ended, still registered
 };
 
-/// A typed reader whose samples are handed to `on_sample` through the dispatcher.
+/// Collects the entries a node produces for the runs it advanced together, one sample per session,
+/// and writes them at flush(): the runs of a session travel in one sample per hop (DESIGN.md, many
+/// runs per message), so R runs per lane cost about the wake-ups and acknowledgements of one.
+/// `Batch` is an IDL type keyed by `session` with a sequence `entries` (TruthFrames,
+/// MeasurementFrames, ActuatorCommands).
+/// Not thread-safe: the caller serialises the calls (its node's lock).
+template <class Batch>
+class BatchWriter {
+ public:
+  using Entry =
+      typename std::remove_reference_t<decltype(std::declval<Batch&>().entries())>::value_type;
+  /// Every sample starts as `prototype` (its other key fields, e.g. the controller's name).
+  BatchWriter(Participant& participant, eprosima::fastdds::dds::Topic* topic,
+              const std::string& profile, Batch prototype = {})
+      : writer_(participant, topic, profile), prototype_(std::move(prototype)) {}
+  /// A new entry of the next sample of `session`; valid until the next add() or flush().
+  Entry& add(std::uint32_t session) {
+    auto [found, inserted] = pending_.try_emplace(session, prototype_);
+    if (inserted) found->second.session(session);
+    return found->second.entries().emplace_back();
+  }
+  /// Writes one sample per session with entries; a sample Fast DDS refuses is reported to
+  /// `on_failure(session, entry, what)` for each of its entries (never silently dropped).
+  template <class OnFailure>
+  void flush(OnFailure&& on_failure) {
+    for (auto& [session, batch] : pending_) {
+      if (batch.entries().empty()) continue;
+      try {
+        writer_.write(batch);
+      } catch (const std::exception& error) {
+        for (const Entry& entry : batch.entries()) on_failure(session, entry, error.what());
+      }
+      batch.entries().clear();
+    }
+  }
+  int matched_readers() const { return writer_.matched_readers(); }
+
+ private:
+  Writer<Batch> writer_;
+  Batch prototype_;
+  std::map<std::uint32_t, Batch> pending_;  // by session, kept from flush to flush
+};
+
+/// A typed reader whose samples are handed to `on_sample` through the dispatcher, and then, once
+/// every sample available was taken, `on_drained` (e.g. to flush a BatchWriter).
 template <class Sample>
 class Reader final : public eprosima::fastdds::dds::DataReaderListener, public DispatchTarget {
  public:
   using Callback = std::function<void(const Sample&)>;
   Reader(Participant& participant, eprosima::fastdds::dds::Topic* topic, const std::string& profile,
-         Dispatcher& dispatcher, Callback on_sample)
-      : participant_(participant), dispatcher_(dispatcher), on_sample_(std::move(on_sample)) {
+         Dispatcher& dispatcher, Callback on_sample, std::function<void()> on_drained = {})
+      : participant_(participant),
+        dispatcher_(dispatcher),
+        on_sample_(std::move(on_sample)),
+        on_drained_(std::move(on_drained)) {
     reader_ = participant.create_reader(topic, profile, this);
   }
   ~Reader() override { participant_.delete_reader(reader_); }
@@ -180,6 +228,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
     while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) on_sample_(sample_);
     }
+    if (on_drained_) on_drained_();
   }
   int matched_writers() const {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
@@ -191,6 +240,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   Participant& participant_;
   Dispatcher& dispatcher_;
   Callback on_sample_;
+  std::function<void()> on_drained_;
   Sample sample_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };

@@ -20,22 +20,27 @@ struct ControllerNode::Run {
   dds::LockstepCounters counters;
   std::vector<double> reference_values;
   std::vector<double> command;
-  std::vector<double>
-      diagnostics;  // the controller's diagnostic values, diagnostic_outputs() order
-  ActuatorCommand sample;
+  std::vector<std::string> diagnostic_names;  // "<name>_<unit>", diagnostic_outputs() order
+  std::vector<double> diagnostics;            // their values after the latest step
 };
 
 ControllerNode::ControllerNode(dds::Participant& participant, dds::Dispatcher& dispatcher,
                                const dds::NodeOptions& options)
     : options_(options),
-      command_writer_(participant, participant.topic<ActuatorCommandPubSubType>(), "step"),
+      command_writer_(participant, participant.topic<ActuatorCommandsPubSubType>(), "step",
+                      [&] {
+                        ActuatorCommands prototype;
+                        prototype.controller(options.controller_name);
+                        return prototype;
+                      }()),
       status_(participant, "controller:" + options.controller_name, [this] { check_readiness(); }) {
   control_reader_ = std::make_unique<dds::Reader<RunControl>>(
       participant, participant.topic<RunControlPubSubType>(), "control", dispatcher,
       [this](const RunControl& control) { on_control(control); });
-  measurement_reader_ = std::make_unique<dds::Reader<MeasurementFrame>>(
-      participant, participant.topic<MeasurementFramePubSubType>(), "step", dispatcher,
-      [this](const MeasurementFrame& frame) { on_measurement(frame); });
+  measurement_reader_ = std::make_unique<dds::Reader<MeasurementFrames>>(
+      participant, participant.topic<MeasurementFramesPubSubType>(), "step", dispatcher,
+      [this](const MeasurementFrames& frames) { on_measurements(frames); },
+      [this] { flush_commands(); });
 }
 
 ControllerNode::~ControllerNode() {
@@ -50,8 +55,6 @@ void ControllerNode::check_readiness() {
   // The matched counts are read without holding mutex_: Fast DDS holds a reader's lock while it
   // calls the listener, which takes mutex_, so taking them in the other order here could deadlock.
   std::lock_guard lock(mutex_);
-  // This tick also unregisters the ended runs once the writer has nothing unacknowledged.
-  command_writer_.forget_acknowledged();
   for (auto& [key, run] : runs_) {
     if (run->ready || !matched) continue;
     run->ready = true;
@@ -73,7 +76,6 @@ void ControllerNode::on_control(const RunControl& control) {
     auto found = runs_.find(key);
     if (found == runs_.end()) return;
     status_.update(key, COMPONENT_DONE, found->second->next_step - 1, 0, found->second->counters);
-    command_writer_.forget(found->second->sample);
     runs_.erase(found);
     return;
   }
@@ -110,18 +112,13 @@ void ControllerNode::on_control(const RunControl& control) {
     if (options_.join_run >= 0) run->next_step = -1;
     run->reference_values.resize(scenario.references.size());
     run->command.resize(scenario.actuators.size());
-    run->sample.session(key.session);
-    run->sample.run(key.run);
-    run->sample.controller(options_.controller_name);
     const auto outputs = run->controller->diagnostic_outputs();
     if (outputs.size() > kMaxDiagnosticOutputs) {
       throw std::logic_error("controller " + options_.controller_name + " declares " +
                              std::to_string(outputs.size()) + " diagnostic outputs, at most " +
                              std::to_string(kMaxDiagnosticOutputs) + " fit a command");
     }
-    std::vector<std::string> names;
-    for (const auto& output : outputs) names.push_back(output.key());
-    run->sample.diagnostic_names(names);
+    for (const auto& output : outputs) run->diagnostic_names.push_back(output.key());
     run->diagnostics.resize(outputs.size());
   } catch (const std::exception& error) {
     spdlog::error("run {}: cannot configure controller {}: {}", key.run, options_.controller_name,
@@ -136,9 +133,14 @@ void ControllerNode::on_control(const RunControl& control) {
   check_readiness();
 }
 
-void ControllerNode::on_measurement(const MeasurementFrame& frame) {
-  const dds::RunKey key = dds::key_of(frame);
+void ControllerNode::on_measurements(const MeasurementFrames& frames) {
   std::lock_guard lock(mutex_);
+  for (const MeasurementFrame& frame : frames.entries()) {
+    on_measurement(dds::RunKey{frames.session(), frame.run()}, frame);
+  }
+}
+
+void ControllerNode::on_measurement(const dds::RunKey& key, const MeasurementFrame& frame) {
   auto found = runs_.find(key);
   if (found == runs_.end()) return;
   Run& run = *found->second;
@@ -163,20 +165,28 @@ void ControllerNode::on_measurement(const MeasurementFrame& frame) {
   if (options_.test_step_sleep_us > 0) {
     std::this_thread::sleep_for(std::chrono::microseconds(options_.test_step_sleep_us));
   }
-  run.sample.step(frame.step());
-  run.sample.t_sample_ns(t_k);
-  run.sample.values(run.command);
   run.controller->diagnostics(run.diagnostics);
-  run.sample.diagnostic_values(run.diagnostics);
-  try {
-    command_writer_.write(run.sample);
-  } catch (const std::exception& error) {
-    status_.update(key, COMPONENT_FAILED, frame.step(), t_k, run.counters,
-                   "controller " + options_.controller_name + ": " + error.what());
-    return;
-  }
+  ActuatorCommand& sample = command_writer_.add(key.session);
+  sample.run(key.run);
+  sample.step(frame.step());
+  sample.t_sample_ns(t_k);
+  sample.values(run.command);
+  sample.diagnostic_names(run.diagnostic_names);
+  sample.diagnostic_values(run.diagnostics);
   status_.progress(key, frame.step(), t_k, run.counters);
   ++run.next_step;
+}
+
+void ControllerNode::flush_commands() {
+  std::lock_guard lock(mutex_);
+  command_writer_.flush([this](std::uint32_t session, const ActuatorCommand& command,
+                               const char* what) {
+    const dds::RunKey key{session, command.run()};
+    auto found = runs_.find(key);
+    if (found == runs_.end()) return;
+    status_.update(key, COMPONENT_FAILED, command.step(), command.t_sample_ns(),
+                   found->second->counters, "controller " + options_.controller_name + ": " + what);
+  });
 }
 
 }  // namespace indisim::controller

@@ -88,15 +88,15 @@ OrchestratorNode::OrchestratorNode(dds::Participant& participant, dds::Dispatche
       grant_writer_(participant, participant.topic<StepGrantPubSubType>(), "step"),
       summary_writer_(participant, participant.topic<RunSummaryPubSubType>(), "control"),
       decision_writer_(participant, participant.topic<SwapDecisionPubSubType>(), "control") {
-  truth_reader_ = std::make_unique<dds::Reader<TruthFrame>>(
-      participant, participant.topic<TruthFramePubSubType>(), "step", dispatcher,
-      [this](const TruthFrame& frame) { on_truth(frame); });
-  measurement_reader_ = std::make_unique<dds::Reader<MeasurementFrame>>(
-      participant, participant.topic<MeasurementFramePubSubType>(), "step", dispatcher,
-      [this](const MeasurementFrame& frame) { on_measurement(frame); });
-  command_reader_ = std::make_unique<dds::Reader<ActuatorCommand>>(
-      participant, participant.topic<ActuatorCommandPubSubType>(), "step", dispatcher,
-      [this](const ActuatorCommand& command) { on_command(command); });
+  truth_reader_ = std::make_unique<dds::Reader<TruthFrames>>(
+      participant, participant.topic<TruthFramesPubSubType>(), "step", dispatcher,
+      [this](const TruthFrames& frames) { on_truths(frames); });
+  measurement_reader_ = std::make_unique<dds::Reader<MeasurementFrames>>(
+      participant, participant.topic<MeasurementFramesPubSubType>(), "step", dispatcher,
+      [this](const MeasurementFrames& frames) { on_measurements(frames); });
+  command_reader_ = std::make_unique<dds::Reader<ActuatorCommands>>(
+      participant, participant.topic<ActuatorCommandsPubSubType>(), "step", dispatcher,
+      [this](const ActuatorCommands& commands) { on_commands(commands); });
   status_reader_ = std::make_unique<dds::Reader<ComponentStatus>>(
       participant, participant.topic<ComponentStatusPubSubType>(), "status", dispatcher,
       [this](const ComponentStatus& status) { on_status(status); });
@@ -179,61 +179,69 @@ void OrchestratorNode::grant(ActiveRun& run) {
   grant_writer_.write(sample);
 }
 
-void OrchestratorNode::on_truth(const TruthFrame& frame) {
-  std::lock_guard lock(mutex_);
-  auto found = runs_.find(dds::key_of(frame));
-  if (found == runs_.end() || found->second->phase != ActiveRun::Phase::running) return;
-  ActiveRun& run = *found->second;
-  auto* slot = run.slot_for(frame.step());
-  const std::size_t n = frame.signal_count();
-  if (slot == nullptr || slot->has_truth || frame.times_ns().empty() ||
-      n != run.spec.scenario->truth.size()) {
-    ++run.out_of_order;
-    return;
-  }
-  const auto& values = frame.values();
-  slot->truth.assign(values.end() - static_cast<std::ptrdiff_t>(n), values.end());  // truth at t_k
-  slot->crashed = frame.crashed();
-  slot->crash_reason = frame.crash_reason();
-  slot->has_truth = true;
-  complete_rows(run);
+OrchestratorNode::ActiveRun* OrchestratorNode::running(std::uint32_t session, std::uint32_t run) {
+  auto found = runs_.find(dds::RunKey{session, run});
+  if (found == runs_.end() || found->second->phase != ActiveRun::Phase::running) return nullptr;
+  return found->second.get();
 }
 
-void OrchestratorNode::on_measurement(const MeasurementFrame& frame) {
+void OrchestratorNode::on_truths(const TruthFrames& frames) {
   std::lock_guard lock(mutex_);
-  auto found = runs_.find(dds::key_of(frame));
-  if (found == runs_.end() || found->second->phase != ActiveRun::Phase::running) return;
-  ActiveRun& run = *found->second;
-  auto* slot = run.slot_for(frame.step());
-  if (slot == nullptr || slot->has_measurement) {
-    ++run.out_of_order;
-    return;
+  for (const TruthFrame& frame : frames.entries()) {
+    ActiveRun* run = running(frames.session(), frame.run());
+    if (run == nullptr) continue;
+    auto* slot = run->slot_for(frame.step());
+    const std::size_t n = frame.signal_count();
+    if (slot == nullptr || slot->has_truth || frame.times_ns().empty() ||
+        n != run->spec.scenario->truth.size()) {
+      ++run->out_of_order;
+      continue;
+    }
+    const auto& values = frame.values();
+    slot->truth.assign(values.end() - static_cast<std::ptrdiff_t>(n), values.end());  // at t_k
+    slot->crashed = frame.crashed();
+    slot->crash_reason = frame.crash_reason();
+    slot->has_truth = true;
+    complete_rows(*run);
   }
-  slot->measured.assign(frame.values().begin(), frame.values().end());
-  slot->stale.assign(frame.stale().begin(), frame.stale().end());
-  slot->has_measurement = true;
-  complete_rows(run);
 }
 
-void OrchestratorNode::on_command(const ActuatorCommand& command) {
+void OrchestratorNode::on_measurements(const MeasurementFrames& frames) {
   std::lock_guard lock(mutex_);
-  auto found = runs_.find(dds::key_of(command));
-  if (found == runs_.end() || found->second->phase != ActiveRun::Phase::running) return;
-  ActiveRun& run = *found->second;
-  // Standby commands never reach the trace: only the controller in charge at that step.
-  if (command.controller() != run.active_at(command.step())) return;
-  auto* slot = run.slot_for(command.step());
-  if (slot == nullptr || slot->has_command) {
-    ++run.out_of_order;
-    return;
+  for (const MeasurementFrame& frame : frames.entries()) {
+    ActiveRun* run = running(frames.session(), frame.run());
+    if (run == nullptr) continue;
+    auto* slot = run->slot_for(frame.step());
+    if (slot == nullptr || slot->has_measurement) {
+      ++run->out_of_order;
+      continue;
+    }
+    slot->measured.assign(frame.values().begin(), frame.values().end());
+    slot->stale.assign(frame.stale().begin(), frame.stale().end());
+    slot->has_measurement = true;
+    complete_rows(*run);
   }
-  slot->command.assign(command.values().begin(), command.values().end());
-  slot->diagnostic_names.assign(command.diagnostic_names().begin(),
-                                command.diagnostic_names().end());
-  slot->diagnostic_values.assign(command.diagnostic_values().begin(),
-                                 command.diagnostic_values().end());
-  slot->has_command = true;
-  complete_rows(run);
+}
+
+void OrchestratorNode::on_commands(const ActuatorCommands& commands) {
+  std::lock_guard lock(mutex_);
+  for (const ActuatorCommand& command : commands.entries()) {
+    ActiveRun* run = running(commands.session(), command.run());
+    // Standby commands never reach the trace: only the controller in charge at that step.
+    if (run == nullptr || commands.controller() != run->active_at(command.step())) continue;
+    auto* slot = run->slot_for(command.step());
+    if (slot == nullptr || slot->has_command) {
+      ++run->out_of_order;
+      continue;
+    }
+    slot->command.assign(command.values().begin(), command.values().end());
+    slot->diagnostic_names.assign(command.diagnostic_names().begin(),
+                                  command.diagnostic_names().end());
+    slot->diagnostic_values.assign(command.diagnostic_values().begin(),
+                                   command.diagnostic_values().end());
+    slot->has_command = true;
+    complete_rows(*run);
+  }
 }
 
 void OrchestratorNode::complete_rows(ActiveRun& run) {

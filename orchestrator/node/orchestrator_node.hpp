@@ -2,7 +2,7 @@
 // critical path), assembles trace rows from the truth, measurement and command frames it overhears,
 // scores them, and ends runs: completed, crashed (still completed) or failed with a reason.
 //
-// Inputs:  truth_frame, measurement_frame, actuator_command (active controller only),
+// Inputs:  truth_frames, measurement_frames, actuator_commands (active controller only),
 // component_status. Outputs: run_control (configure, end, shutdown), step_grant, run_summary;
 //          the result carries the diagnostic outputs of the controller in charge at the last row.
 // Rates:   grants at most `kLookahead` steps beyond the last row written; with `pace` > 0 also no
@@ -30,15 +30,15 @@
 #include <vector>
 
 #include "common/dds/node_support.hpp"
-#include "idl/ActuatorCommandPubSubTypes.h"
+#include "idl/ActuatorCommandsPubSubTypes.h"
 #include "idl/ComponentStatusPubSubTypes.h"
-#include "idl/MeasurementFramePubSubTypes.h"
+#include "idl/MeasurementFramesPubSubTypes.h"
 #include "idl/RunControlPubSubTypes.h"
 #include "idl/RunSummaryPubSubTypes.h"
 #include "idl/StepGrantPubSubTypes.h"
 #include "idl/SwapDecisionPubSubTypes.h"
 #include "idl/SwapRequestPubSubTypes.h"
-#include "idl/TruthFramePubSubTypes.h"
+#include "idl/TruthFramesPubSubTypes.h"
 #include "orchestrator/run_result.hpp"
 #include "orchestrator/scenario.hpp"
 
@@ -71,9 +71,11 @@ class OrchestratorNode {
 
  private:
   struct ActiveRun;
-  void on_truth(const TruthFrame& frame);
-  void on_measurement(const MeasurementFrame& frame);
-  void on_command(const ActuatorCommand& command);
+  void on_truths(const TruthFrames& frames);
+  void on_measurements(const MeasurementFrames& frames);
+  void on_commands(const ActuatorCommands& commands);
+  /// The run a frame of `session` is for, when it is running here.
+  ActiveRun* running(std::uint32_t session, std::uint32_t run);
   void on_status(const ComponentStatus& status);
   void on_swap_request(const SwapRequest& request);
   void try_start(ActiveRun& run, bool without_missing_standbys);
@@ -88,9 +90,9 @@ class OrchestratorNode {
   dds::Writer<SwapDecision> decision_writer_;
   mutable std::mutex mutex_;
   std::map<dds::RunKey, std::unique_ptr<ActiveRun>> runs_;
-  std::unique_ptr<dds::Reader<TruthFrame>> truth_reader_;
-  std::unique_ptr<dds::Reader<MeasurementFrame>> measurement_reader_;
-  std::unique_ptr<dds::Reader<ActuatorCommand>> command_reader_;
+  std::unique_ptr<dds::Reader<TruthFrames>> truth_reader_;
+  std::unique_ptr<dds::Reader<MeasurementFrames>> measurement_reader_;
+  std::unique_ptr<dds::Reader<ActuatorCommands>> command_reader_;
   std::unique_ptr<dds::Reader<ComponentStatus>> status_reader_;
   std::unique_ptr<dds::Reader<SwapRequest>> swap_reader_;
 };

@@ -29,8 +29,8 @@ struct PlantNode::Run {
   bool ready = false;
   bool stopped = false;  // crashed or failed: integrate no further
   dds::LockstepCounters counters;
+  std::uint32_t signal_count = 0;
   TruthSegment segment;
-  TruthFrame frame;
 
   const std::string& active_at(std::int64_t step) const {
     static const std::string main_controller = "controller";
@@ -40,22 +40,35 @@ struct PlantNode::Run {
     }
     return *active;
   }
+  /// Frame next_frame may be produced: granted, and the run goes on.
+  bool may_advance() const { return !stopped && next_frame < steps && next_frame < granted; }
+  /// The input of frame next_frame, when it is here: none (empty) for frame 0, else the command
+  /// of step next_frame - 1 from the controller in charge at that step.
+  const std::vector<double>* input() const {
+    static const std::vector<double> none;
+    if (next_frame == 0) return &none;
+    const auto found = pending.find(active_at(next_frame - 1));
+    return found != pending.end() && found->second.step == next_frame - 1 ? &found->second.values
+                                                                          : nullptr;
+  }
 };
 
 PlantNode::PlantNode(dds::Participant& participant, dds::Dispatcher& dispatcher,
                      const dds::NodeOptions& options)
     : options_(options),
-      truth_writer_(participant, participant.topic<TruthFramePubSubType>(), "step"),
+      truth_writer_(participant, participant.topic<TruthFramesPubSubType>(), "step"),
       status_(participant, "plant", [this] { check_readiness(); }) {
   control_reader_ = std::make_unique<dds::Reader<RunControl>>(
       participant, participant.topic<RunControlPubSubType>(), "control", dispatcher,
-      [this](const RunControl& control) { on_control(control); });
+      [this](const RunControl& control) { on_control(control); },
+      [this] { advance_sessions(); });  // a run that ended no longer holds its session back
   grant_reader_ = std::make_unique<dds::Reader<StepGrant>>(
       participant, participant.topic<StepGrantPubSubType>(), "step", dispatcher,
-      [this](const StepGrant& grant) { on_grant(grant); });
-  command_reader_ = std::make_unique<dds::Reader<ActuatorCommand>>(
-      participant, participant.topic<ActuatorCommandPubSubType>(), "step", dispatcher,
-      [this](const ActuatorCommand& command) { on_command(command); });
+      [this](const StepGrant& grant) { on_grant(grant); }, [this] { advance_sessions(); });
+  command_reader_ = std::make_unique<dds::Reader<ActuatorCommands>>(
+      participant, participant.topic<ActuatorCommandsPubSubType>(), "step", dispatcher,
+      [this](const ActuatorCommands& commands) { on_commands(commands); },
+      [this] { advance_sessions(); });
 }
 
 PlantNode::~PlantNode() {
@@ -73,8 +86,6 @@ void PlantNode::check_readiness() {
   // The matched counts are read without holding mutex_: Fast DDS holds a reader's lock while it
   // calls the listener, which takes mutex_, so taking them in the other order here could deadlock.
   std::lock_guard lock(mutex_);
-  // This tick also unregisters the ended runs once the writer has nothing unacknowledged.
-  truth_writer_.forget_acknowledged();
   for (auto& [key, run] : runs_) {
     if (run->ready || !matched) continue;
     run->ready = true;
@@ -95,7 +106,6 @@ void PlantNode::on_control(const RunControl& control) {
     auto found = runs_.find(key);
     if (found == runs_.end()) return;
     status_.update(key, COMPONENT_DONE, found->second->next_frame - 1, 0, found->second->counters);
-    truth_writer_.forget(found->second->frame);
     runs_.erase(found);
     return;
   }
@@ -117,9 +127,7 @@ void PlantNode::on_control(const RunControl& control) {
     const Eigen::VectorXd initial = run->runner->model().initial_command();
     run->applied.assign(initial.data(), initial.data() + initial.size());
     run->command.resize(run->applied.size());
-    run->frame.session(key.session);
-    run->frame.run(key.run);
-    run->frame.signal_count(static_cast<std::uint32_t>(scenario.truth.size()));
+    run->signal_count = static_cast<std::uint32_t>(scenario.truth.size());
   } catch (const std::exception& error) {
     spdlog::error("run {}: cannot configure the plant: {}", key.run, error.what());
     status_.update(key, COMPONENT_FAILED, -1, 0, {}, std::string("plant: ") + error.what());
@@ -144,12 +152,17 @@ void PlantNode::on_grant(const StepGrant& grant) {
     run.schedule.clear();
     for (std::size_t i = 0; i < steps.size(); ++i) run.schedule.emplace_back(steps[i], names[i]);
   }
-  advance(key, run);
 }
 
-void PlantNode::on_command(const ActuatorCommand& command) {
-  const dds::RunKey key = dds::key_of(command);
+void PlantNode::on_commands(const ActuatorCommands& commands) {
   std::lock_guard lock(mutex_);
+  for (const ActuatorCommand& command : commands.entries()) {
+    on_command(dds::RunKey{commands.session(), command.run()}, commands.controller(), command);
+  }
+}
+
+void PlantNode::on_command(const dds::RunKey& key, const std::string& controller,
+                           const ActuatorCommand& command) {
   auto found = runs_.find(key);
   if (found == runs_.end()) return;
   Run& run = *found->second;
@@ -157,32 +170,55 @@ void PlantNode::on_command(const ActuatorCommand& command) {
   if (command.step() != expected || command.values().size() != run.command.size()) {
     // Standbys that joined late may lag; only the active controller's stray commands break
     // lockstep.
-    if (command.controller() == run.active_at(command.step())) ++run.counters.out_of_order;
+    if (controller == run.active_at(command.step())) ++run.counters.out_of_order;
     return;
   }
-  Run::Pending& pending = run.pending[command.controller()];
+  Run::Pending& pending = run.pending[controller];
   if (pending.step == expected) {
     ++run.counters.out_of_order;  // a second command for the same step
     return;
   }
   pending.step = expected;
   pending.values.assign(command.values().begin(), command.values().end());
-  advance(key, run);
 }
 
-void PlantNode::advance(const dds::RunKey& key, Run& run) {
-  if (run.stopped || run.next_frame >= run.steps || run.next_frame >= run.granted) return;
+void PlantNode::advance_sessions() {
+  std::lock_guard lock(mutex_);
+  // runs_ is ordered by (session, run): each session is one range.
+  for (auto first = runs_.begin(); first != runs_.end();) {
+    auto last = first;
+    bool all_inputs_here = true;
+    for (; last != runs_.end() && last->first.session == first->first.session; ++last) {
+      const Run& run = *last->second;
+      if (run.may_advance() && run.input() == nullptr) all_inputs_here = false;
+    }
+    if (all_inputs_here) {
+      for (auto it = first; it != last; ++it) {
+        if (it->second->may_advance()) advance(it->first, *it->second, *it->second->input());
+      }
+    }
+    first = last;
+  }
+  truth_writer_.flush([this](std::uint32_t session, const TruthFrame& frame, const char* what) {
+    const dds::RunKey key{session, frame.run()};
+    auto found = runs_.find(key);
+    if (found == runs_.end()) return;
+    found->second->stopped = true;
+    status_.update(key, COMPONENT_FAILED, frame.step(), frame.t_sample_ns(),
+                   found->second->counters, std::string("plant: ") + what);
+  });
+}
+
+void PlantNode::advance(const dds::RunKey& key, Run& run, const std::vector<double>& input) {
   std::optional<std::string> failure;
   if (run.next_frame == 0) {
     run.runner->initial_segment(run.segment);
   } else {
     const std::int64_t k = run.next_frame - 1;
-    auto pending = run.pending.find(run.active_at(k));
-    if (pending == run.pending.end() || pending->second.step != k) return;
     // Counted when integrated: the last step's command, held after the last row, never is, and it
     // may arrive before or after RUN_END (another writer), so counting arrivals would race.
     ++run.counters.frames_in;
-    run.command = pending->second.values;
+    run.command = input;
     failure = run.runner->step(k, run.command, run.segment);
   }
   if (failure) {
@@ -194,23 +230,17 @@ void PlantNode::advance(const dds::RunKey& key, Run& run) {
   if (options_.test_step_sleep_us > 0) {
     std::this_thread::sleep_for(std::chrono::microseconds(options_.test_step_sleep_us));
   }
-  TruthFrame& frame = run.frame;
+  TruthFrame& frame = truth_writer_.add(key.session);
+  frame.run(key.run);
   frame.step(run.next_frame);
   frame.t_sample_ns(run.next_frame * run.period);
+  frame.signal_count(run.signal_count);
   frame.times_ns(run.segment.times);
   frame.values(run.segment.values);
   if (run.next_frame > 0) run.applied = run.command;
   frame.applied_command(run.applied);
   frame.crashed(run.segment.crashed);
   frame.crash_reason(run.segment.crash_reason);
-  try {
-    truth_writer_.write(frame);
-  } catch (const std::exception& error) {
-    run.stopped = true;
-    status_.update(key, COMPONENT_FAILED, run.next_frame, frame.t_sample_ns(), run.counters,
-                   std::string("plant: ") + error.what());
-    return;
-  }
   status_.progress(key, run.next_frame, frame.t_sample_ns(), run.counters);
   ++run.next_frame;
   if (run.segment.crashed) run.stopped = true;

@@ -20,20 +20,19 @@ struct SensorsNode::Run {
   std::vector<double> values;
   std::vector<std::uint8_t> stale;
   std::vector<Nanoseconds> sample_times;
-  MeasurementFrame frame;
 };
 
 SensorsNode::SensorsNode(dds::Participant& participant, dds::Dispatcher& dispatcher,
                          const dds::NodeOptions& options)
     : options_(options),
-      measurement_writer_(participant, participant.topic<MeasurementFramePubSubType>(), "step"),
+      measurement_writer_(participant, participant.topic<MeasurementFramesPubSubType>(), "step"),
       status_(participant, "sensors", [this] { check_readiness(); }) {
   control_reader_ = std::make_unique<dds::Reader<RunControl>>(
       participant, participant.topic<RunControlPubSubType>(), "control", dispatcher,
       [this](const RunControl& control) { on_control(control); });
-  truth_reader_ = std::make_unique<dds::Reader<TruthFrame>>(
-      participant, participant.topic<TruthFramePubSubType>(), "step", dispatcher,
-      [this](const TruthFrame& frame) { on_truth(frame); });
+  truth_reader_ = std::make_unique<dds::Reader<TruthFrames>>(
+      participant, participant.topic<TruthFramesPubSubType>(), "step", dispatcher,
+      [this](const TruthFrames& frames) { on_truths(frames); }, [this] { flush_measurements(); });
 }
 
 SensorsNode::~SensorsNode() {
@@ -48,8 +47,6 @@ void SensorsNode::check_readiness() {
   // The matched counts are read without holding mutex_: Fast DDS holds a reader's lock while it
   // calls the listener, which takes mutex_, so taking them in the other order here could deadlock.
   std::lock_guard lock(mutex_);
-  // This tick also unregisters the ended runs once the writer has nothing unacknowledged.
-  measurement_writer_.forget_acknowledged();
   for (auto& [key, run] : runs_) {
     if (run->ready || !matched) continue;
     run->ready = true;
@@ -70,7 +67,6 @@ void SensorsNode::on_control(const RunControl& control) {
     auto found = runs_.find(key);
     if (found == runs_.end()) return;
     status_.update(key, COMPONENT_DONE, found->second->next_step - 1, 0, found->second->counters);
-    measurement_writer_.forget(found->second->frame);
     runs_.erase(found);
     return;
   }
@@ -90,8 +86,6 @@ void SensorsNode::on_control(const RunControl& control) {
     run->values.resize(scenario.truth.size());
     run->stale.resize(scenario.truth.size());
     run->sample_times.resize(scenario.truth.size());
-    run->frame.session(key.session);
-    run->frame.run(key.run);
   } catch (const std::exception& error) {
     spdlog::error("run {}: cannot configure the sensors: {}", key.run, error.what());
     status_.update(key, COMPONENT_FAILED, -1, 0, {}, std::string("sensors: ") + error.what());
@@ -103,9 +97,14 @@ void SensorsNode::on_control(const RunControl& control) {
   check_readiness();
 }
 
-void SensorsNode::on_truth(const TruthFrame& truth) {
-  const dds::RunKey key = dds::key_of(truth);
+void SensorsNode::on_truths(const TruthFrames& frames) {
   std::lock_guard lock(mutex_);
+  for (const TruthFrame& truth : frames.entries()) {
+    on_truth(dds::RunKey{frames.session(), truth.run()}, truth);
+  }
+}
+
+void SensorsNode::on_truth(const dds::RunKey& key, const TruthFrame& truth) {
   auto found = runs_.find(key);
   if (found == runs_.end()) return;
   Run& run = *found->second;
@@ -121,7 +120,8 @@ void SensorsNode::on_truth(const TruthFrame& truth) {
   if (options_.test_step_sleep_us > 0) {
     std::this_thread::sleep_for(std::chrono::microseconds(options_.test_step_sleep_us));
   }
-  MeasurementFrame& frame = run.frame;
+  MeasurementFrame& frame = measurement_writer_.add(key.session);
+  frame.run(key.run);
   frame.step(truth.step());
   frame.t_sample_ns(t_k);
   frame.values(run.values);
@@ -129,15 +129,20 @@ void SensorsNode::on_truth(const TruthFrame& truth) {
   frame.sample_times_ns(run.sample_times);
   frame.applied_command(truth.applied_command());
   frame.crashed(truth.crashed());
-  try {
-    measurement_writer_.write(frame);
-  } catch (const std::exception& error) {
-    status_.update(key, COMPONENT_FAILED, truth.step(), t_k, run.counters,
-                   std::string("sensors: ") + error.what());
-    return;
-  }
   status_.progress(key, truth.step(), t_k, run.counters);
   ++run.next_step;
+}
+
+void SensorsNode::flush_measurements() {
+  std::lock_guard lock(mutex_);
+  measurement_writer_.flush(
+      [this](std::uint32_t session, const MeasurementFrame& frame, const char* what) {
+        const dds::RunKey key{session, frame.run()};
+        auto found = runs_.find(key);
+        if (found == runs_.end()) return;
+        status_.update(key, COMPONENT_FAILED, frame.step(), frame.t_sample_ns(),
+                       found->second->counters, std::string("sensors: ") + what);
+      });
 }
 
 }  // namespace indisim::sensors

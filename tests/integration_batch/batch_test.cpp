@@ -111,32 +111,59 @@ TEST(Batch, ResumeAfterSigkillStoresEveryRunOnceWithTheSameScores) {
   EXPECT_EQ(stable_rows(out / "results.csv"), expected);
 }
 
-// Killing a lane's plant mid-run fails that run with the plant's death as reason; the lane is
-// restarted and every other run completes.
-TEST(Batch, KilledComponentFailsItsRunAndTheRestComplete) {
-  TempDir dir;
-  const auto file = write_batch(dir.path(), 2, 20.0);  // 10 runs of 2000 steps
+// Runs a batch of 5 x `samples` runs of 2000 steps on one lane with `runs_per_lane`, kills the
+// lane's plant once `rows_before` rows are stored, and returns the rows of the finished batch
+// (exit 0), checking that each failed run names the plant's death and kept its trace.
+std::map<std::string, Row> rows_after_killing_the_plant(const TempDir& dir, int samples,
+                                                        const std::string& runs_per_lane,
+                                                        std::size_t rows_before) {
+  const auto file = write_batch(dir.path(), samples, 20.0);
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
-  IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "1"},
+  IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "1",
+                        "--runs-per-lane", runs_per_lane},
                        dir / "log");
-  ASSERT_TRUE(wait_until([&] { return stored_rows(out) >= 2 || !batch.running(); }, 120));
+  EXPECT_TRUE(wait_until([&] { return stored_rows(out) >= rows_before || !batch.running(); }, 120));
   const pid_t plant = child_matching(batch.pid(), "node plant");
-  ASSERT_GT(plant, 0);
+  EXPECT_GT(plant, 0);
+  if (plant <= 0) return {};
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(plant, SIGKILL);
-  ASSERT_EQ(batch.wait(300), 0) << batch.standard_error();
+  EXPECT_EQ(batch.wait(300), 0) << batch.standard_error();
   const auto rows = stable_rows(out / "results.csv");
-  ASSERT_EQ(rows.size(), 10u);
-  int failed = 0;
   for (const auto& [run_id, row] : rows) {
     if (row.at("status") == "completed") continue;
-    ++failed;
     EXPECT_NE(row.at("reason").find("plant process died"), std::string::npos) << row.at("reason");
     EXPECT_TRUE(fs::exists(out / "traces" / run_id / "trace.csv"))
         << "the failed run's trace is kept";
   }
-  EXPECT_EQ(failed, 1);
+  return rows;
+}
+
+int failed_rows(const std::map<std::string, Row>& rows) {
+  return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const auto& entry) {
+    return entry.second.at("status") != "completed";
+  }));
+}
+
+// Killing a lane's plant mid-run fails that run with the plant's death as reason; the lane is
+// restarted and every other run completes.
+TEST(Batch, KilledComponentFailsItsRunAndTheRestComplete) {
+  TempDir dir;
+  const auto rows = rows_after_killing_the_plant(dir, 2, "1", 2);  // 10 runs
+  ASSERT_EQ(rows.size(), 10u);
+  EXPECT_EQ(failed_rows(rows), 1);
+}
+
+// With four runs per lane a killed plant fails the runs its lane was stepping (at most four, each
+// with the plant's death as reason); the lane is restarted and every other run completes: no run
+// waits for a dead one, whether in the same wave or in the next lane.
+TEST(Batch, KilledComponentAtFourRunsPerLaneFailsOnlyTheRunsInFlight) {
+  TempDir dir;
+  const auto rows = rows_after_killing_the_plant(dir, 4, "4", 4);  // 20 runs
+  ASSERT_EQ(rows.size(), 20u);
+  EXPECT_GE(failed_rows(rows), 1);
+  EXPECT_LE(failed_rows(rows), 4);
 }
 
 // SIGINT stops the batch cleanly: exit 130, the committed rows are in results.csv, no process is
