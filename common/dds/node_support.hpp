@@ -17,7 +17,8 @@
 
 namespace indisim::dds {
 
-/// Identifies one run of one invocation: (session, run index). Keyed in every topic.
+/// Identifies one run of one invocation: (session, run index): the key of the control, status and
+/// grant topics; a frame entry names its run, the sample carrying it the session.
 struct RunKey {
   std::uint32_t session = 0;
   std::uint32_t run = 0;
