@@ -72,11 +72,15 @@ inline int decode_status(int status) {
 }
 
 /// One `indisim ARGS...` child of this test, its stdout and stderr in files of `log_dir`.
+/// `launcher` non-empty: `LAUNCHER... indisim ARGS...` (its first word a path), e.g. to start it in
+/// a namespace of its own; the launcher must exec indisim in its own process, so pid() stays it.
 class IndisimProcess {
  public:
-  IndisimProcess(const std::vector<std::string>& arguments, const fs::path& log_dir)
+  IndisimProcess(const std::vector<std::string>& arguments, const fs::path& log_dir,
+                 const std::vector<std::string>& launcher = {})
       : stdout_file_(log_dir / "stdout.txt"), stderr_file_(log_dir / "stderr.txt") {
-    std::vector<std::string> storage{INDISIM_BINARY};
+    std::vector<std::string> storage = launcher;
+    storage.push_back(INDISIM_BINARY);
     storage.insert(storage.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (auto& argument : storage) argv.push_back(argument.data());

@@ -102,8 +102,18 @@ class InNamespace {
   int home_;
 };
 
+// Namespaces on one machine share /dev/shm, through which Fast DDS discovers participants even
+// without initial peers or a discovery server (README); a worker started with this launcher gets a
+// /dev/shm of its own (a mount namespace with a fresh tmpfs), so it is found only the way a worker
+// on another machine is. (The samples cross the veth pair over UDP either way: about 1.8 MB per
+// worker in the batch below.)
+const std::vector<std::string> kOwnSharedMemory{
+    "/usr/bin/unshare", "--mount", "--",
+    "/bin/sh",          "-c",      "mount -t tmpfs tmpfs /dev/shm && exec \"$0\" \"$@\""};
+
 std::unique_ptr<IndisimProcess> start_worker(const Hosts& hosts, int k, const fs::path& dir,
-                                             const std::vector<std::string>& discovery) {
+                                             const std::vector<std::string>& discovery,
+                                             const std::vector<std::string>& launcher = {}) {
   const fs::path log = dir / ("worker" + std::to_string(k));
   fs::create_directories(log);
   std::vector<std::string> arguments{"node",      "worker",    "--lanes",
@@ -111,7 +121,7 @@ std::unique_ptr<IndisimProcess> start_worker(const Hosts& hosts, int k, const fs
                                      "--log-dir", log.string()};
   arguments.insert(arguments.end(), discovery.begin(), discovery.end());
   InNamespace inside(hosts.worker(k));
-  return std::make_unique<IndisimProcess>(arguments, log);
+  return std::make_unique<IndisimProcess>(arguments, log, launcher);
 }
 
 Completed run_hub_batch(const Hosts& hosts, const fs::path& file, const fs::path& out,
@@ -135,22 +145,28 @@ std::map<std::string, Row> single_host_rows(const fs::path& file, const fs::path
   return stable_rows(dir / "single" / "results.csv");
 }
 
-// Two workers, each in its own namespace and each knowing only the hub's address, serve every lane
-// of a batch in the hub namespace (--lanes 0): the rows equal those of one host.
+// Two workers, each in its own namespace with its own /dev/shm and each knowing only the hub's
+// address, serve every lane of a batch in the hub namespace (--lanes 0), four runs per lane in one
+// sample per hop: the rows equal those of one host at one run per lane.
 TEST(MultiHost, WorkersFoundThroughInitialPeersGiveTheRowsOfOneHost) {
   Hosts hosts(2);
   if (!hosts.skip_reason().empty()) GTEST_SKIP() << hosts.skip_reason();
+  if (shell("/usr/bin/unshare --mount -- /bin/sh -c 'mount -t tmpfs tmpfs /dev/shm'") != 0)
+    GTEST_SKIP() << "needs unshare (util-linux) and mount to give a worker its own /dev/shm";
   TempDir dir;
   const auto file = write_batch(dir.path(), 2, 2.0);  // 10 runs
   const auto expected = single_host_rows(file, dir.path());
   ASSERT_EQ(expected.size(), 10u);
   std::vector<std::unique_ptr<IndisimProcess>> workers;
-  for (int k = 0; k < 2; ++k)
-    workers.push_back(start_worker(hosts, k, dir.path(), {"--peers", Hosts::hub_address(k)}));
-  const auto result = run_hub_batch(hosts, file, dir / "multi",
-                                    {"--lanes", "0", "--workers", "2", "--peers",
-                                     Hosts::worker_address(0) + "," + Hosts::worker_address(1)},
-                                    dir / "log_multi");
+  for (int k = 0; k < 2; ++k) {
+    workers.push_back(
+        start_worker(hosts, k, dir.path(), {"--peers", Hosts::hub_address(k)}, kOwnSharedMemory));
+  }
+  const auto result =
+      run_hub_batch(hosts, file, dir / "multi",
+                    {"--lanes", "0", "--workers", "2", "--runs-per-lane", "4", "--peers",
+                     Hosts::worker_address(0) + "," + Hosts::worker_address(1)},
+                    dir / "log_multi");
   ASSERT_EQ(result.exit_code, 0) << result.standard_error << result.standard_output;
   const auto rows = stable_rows(dir / "multi" / "results.csv");
   EXPECT_EQ(rows, expected);
