@@ -9,6 +9,7 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <vector>
 
 #include "common/config.hpp"
 #include "orchestrator/scenario.hpp"
@@ -19,31 +20,27 @@ namespace {
 
 using namespace std::chrono_literals;
 
-class TruthLog {
+// The samples a test reader received, to wait on.
+template <class Sample>
+class SampleLog {
  public:
-  void add(const TruthFrames& sample) {
+  void add(const Sample& sample) {
     std::lock_guard lock(mutex_);
     samples_.push_back(sample);
     changed_.notify_all();
   }
-  /// The samples once there are `count` (or those there are after 5 s).
-  std::vector<TruthFrames> wait_for(std::size_t count) {
+  /// The samples once `done(samples)` holds (or those there are after 10 s).
+  template <class Done>
+  std::vector<Sample> wait_until(Done done) {
     std::unique_lock lock(mutex_);
-    changed_.wait_for(lock, 5s, [&] { return samples_.size() >= count; });
+    changed_.wait_for(lock, 10s, [&] { return done(samples_); });
     return samples_;
   }
-  /// The samples once they hold `count` frames in all (or those there are after 5 s).
-  std::vector<TruthFrames> wait_for_frames(std::size_t count) {
-    std::unique_lock lock(mutex_);
-    changed_.wait_for(lock, 5s, [&] {
-      std::size_t frames = 0;
-      for (const auto& sample : samples_) frames += sample.entries().size();
-      return frames >= count;
-    });
-    return samples_;
+  std::vector<Sample> wait_for(std::size_t count) {
+    return wait_until([&](const auto& samples) { return samples.size() >= count; });
   }
   /// The samples after `quiet` in which none may arrive.
-  std::vector<TruthFrames> after(std::chrono::milliseconds quiet) {
+  std::vector<Sample> after(std::chrono::milliseconds quiet) {
     std::this_thread::sleep_for(quiet);
     std::lock_guard lock(mutex_);
     return samples_;
@@ -52,7 +49,7 @@ class TruthLog {
  private:
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::vector<TruthFrames> samples_;
+  std::vector<Sample> samples_;
 };
 
 std::vector<std::pair<std::uint32_t, std::int64_t>> runs_and_steps(const TruthFrames& sample) {
@@ -78,7 +75,9 @@ class PlantNodeWave : public ::testing::Test {
         grants_(participant_, participant_.topic<StepGrantPubSubType>(), "step"),
         commands_(participant_, participant_.topic<ActuatorCommandsPubSubType>(), "step"),
         truth_(participant_, participant_.topic<TruthFramesPubSubType>(), "step", dispatcher_,
-               [this](const TruthFrames& sample) { log_.add(sample); }) {
+               [this](const TruthFrames& sample) { log_.add(sample); }),
+        statuses_(participant_, participant_.topic<ComponentStatusPubSubType>(), "status",
+                  dispatcher_, [this](const ComponentStatus& sample) { status_log_.add(sample); }) {
     config::LoadContext context;
     const auto root = orchestrator::resolve_scenario_file(
         std::string(INDISIM_CONFIG_DIR) + "/scenarios/linear_siso.yaml", {}, context);
@@ -127,45 +126,56 @@ class PlantNodeWave : public ::testing::Test {
   dds::Writer<RunControl> control_;
   dds::Writer<StepGrant> grants_;
   dds::Writer<ActuatorCommands> commands_;
-  TruthLog log_;
+  SampleLog<TruthFrames> log_;
   dds::Reader<TruthFrames> truth_;
+  SampleLog<ComponentStatus> status_log_;
+  dds::Reader<ComponentStatus> statuses_;
   std::string scenario_text_;
 };
 
 using Steps = std::vector<std::pair<std::uint32_t, std::int64_t>>;
 
-// Three runs granted 10 steps each send their initial truth (frame 0, which needs no command); the
-// next frames wait until all three commands of step 0 are there, even when two come early, and then
-// leave in one sample. A run that ends no longer holds the others back: with the commands of step 1
-// for runs 0 and 1 only, their frames 2 leave together once run 2 is ended.
+// Run 0 alone sends its initial truth (frame 0 needs no command). Runs 1 and 2, granted while run 0
+// waits for its command, join its wave: their frames 0 leave with run 0's frame 1, in one sample,
+// once that command is there. From then on the three runs' frames wait until all three commands are
+// there, even when two come early, and leave in one sample. A run that ends no longer holds the
+// others back: with the commands of runs 0 and 1 only, their frames leave together once run 2 is
+// ended.
 TEST_F(PlantNodeWave, RunsOfASessionAdvanceTogetherInOneSample) {
   for (std::uint32_t run = 0; run < 3; ++run) control(run, RUN_CONFIGURE);
-  std::this_thread::sleep_for(200ms);  // configured (parsing the scenario) before the grants
-  for (std::uint32_t run = 0; run < 3; ++run) grant(run, 10);
-  auto samples = log_.wait_for_frames(3);
-  std::set<std::uint32_t> initial;
-  for (const auto& sample : samples) {
-    for (const auto& [run, step] : runs_and_steps(sample)) {
-      EXPECT_EQ(step, 0);
-      initial.insert(run);
-    }
-  }
-  ASSERT_EQ(initial, (std::set<std::uint32_t>{0, 1, 2})) << "one initial frame per run";
-  const std::size_t before = samples.size();
+  // A grant for a run the plant has not configured yet is ignored (the orchestrator grants only
+  // after READY): wait for the three runs' status.
+  status_log_.wait_until([](const std::vector<ComponentStatus>& statuses) {
+    std::set<std::uint32_t> configured;
+    for (const auto& status : statuses) configured.insert(status.run());
+    return configured.size() == 3;
+  });
+  grant(0, 10);
+  auto samples = log_.wait_for(1);
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(runs_and_steps(samples.back()), (Steps{{0, 0}}));
 
-  command({{0, 0}, {1, 0}});
-  EXPECT_EQ(log_.after(300ms).size(), before) << "runs 0 and 1 must wait for run 2";
+  grant(1, 10);
+  grant(2, 10);
+  EXPECT_EQ(log_.after(300ms).size(), 1u) << "runs 1 and 2 must wait for run 0's wave";
+  command({{0, 0}});
+  samples = log_.wait_for(2);
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_EQ(runs_and_steps(samples.back()), (Steps{{0, 1}, {1, 0}, {2, 0}}));
+
+  command({{0, 1}, {1, 0}});
+  EXPECT_EQ(log_.after(300ms).size(), 2u) << "runs 0 and 1 must wait for run 2";
   command({{2, 0}});
-  samples = log_.wait_for(before + 1);
-  ASSERT_EQ(samples.size(), before + 1);
-  EXPECT_EQ(runs_and_steps(samples.back()), (Steps{{0, 1}, {1, 1}, {2, 1}}));
+  samples = log_.wait_for(3);
+  ASSERT_EQ(samples.size(), 3u);
+  EXPECT_EQ(runs_and_steps(samples.back()), (Steps{{0, 2}, {1, 1}, {2, 1}}));
 
-  command({{0, 1}, {1, 1}});
-  EXPECT_EQ(log_.after(300ms).size(), before + 1) << "runs 0 and 1 must wait for run 2";
+  command({{0, 2}, {1, 1}});
+  EXPECT_EQ(log_.after(300ms).size(), 3u) << "runs 0 and 1 must wait for run 2";
   control(2, RUN_END);
-  samples = log_.wait_for(before + 2);
-  ASSERT_EQ(samples.size(), before + 2);
-  EXPECT_EQ(runs_and_steps(samples.back()), (Steps{{0, 2}, {1, 2}}));
+  samples = log_.wait_for(4);
+  ASSERT_EQ(samples.size(), 4u);
+  EXPECT_EQ(runs_and_steps(samples.back()), (Steps{{0, 3}, {1, 2}}));
 }
 
 }  // namespace
