@@ -166,7 +166,9 @@ class Writer {
 /// and writes them at flush(): the runs of a session travel in one sample per hop (DESIGN.md, many
 /// runs per message), so R runs per lane cost about the wake-ups and acknowledgements of one.
 /// `Batch` is an IDL type keyed by `session` with a sequence `entries` (TruthFrames,
-/// MeasurementFrames, ActuatorCommands).
+/// MeasurementFrames, ActuatorCommands). Entries are kept from flush to flush and handed out again,
+/// so a lane whose wave keeps its size allocates nothing per step: add() returns an entry that may
+/// still hold an earlier step's values, and the caller sets every field.
 /// Not thread-safe: the caller serialises the calls (its node's lock).
 template <class Batch>
 class BatchWriter {
@@ -177,32 +179,42 @@ class BatchWriter {
   BatchWriter(Participant& participant, eprosima::fastdds::dds::Topic* topic,
               const std::string& profile, Batch prototype = {})
       : writer_(participant, topic, profile), prototype_(std::move(prototype)) {}
-  /// A new entry of the next sample of `session`; valid until the next add() or flush().
+  /// An entry of the next sample of `session`, to fill completely; valid until the next add() or
+  /// flush().
   Entry& add(std::uint32_t session) {
-    auto [found, inserted] = pending_.try_emplace(session, prototype_);
-    if (inserted) found->second.session(session);
-    return found->second.entries().emplace_back();
+    auto [found, inserted] = pending_.try_emplace(session, Pending{prototype_, 0});
+    Pending& pending = found->second;
+    if (inserted) pending.sample.session(session);
+    auto& entries = pending.sample.entries();
+    if (pending.used == entries.size()) entries.emplace_back();
+    return entries[pending.used++];
   }
   /// Writes one sample per session with entries; a sample Fast DDS refuses is reported to
   /// `on_failure(session, entry, what)` for each of its entries (never silently dropped).
   template <class OnFailure>
   void flush(OnFailure&& on_failure) {
-    for (auto& [session, batch] : pending_) {
-      if (batch.entries().empty()) continue;
+    for (auto& [session, pending] : pending_) {
+      if (pending.used == 0) continue;
+      auto& entries = pending.sample.entries();
+      entries.resize(pending.used);  // the entries of this step only
+      pending.used = 0;
       try {
-        writer_.write(batch);
+        writer_.write(pending.sample);
       } catch (const std::exception& error) {
-        for (const Entry& entry : batch.entries()) on_failure(session, entry, error.what());
+        for (const Entry& entry : entries) on_failure(session, entry, error.what());
       }
-      batch.entries().clear();
     }
   }
   int matched_readers() const { return writer_.matched_readers(); }
 
  private:
+  struct Pending {
+    Batch sample;
+    std::size_t used = 0;  // entries of sample added since the last flush
+  };
   Writer<Batch> writer_;
   Batch prototype_;
-  std::map<std::uint32_t, Batch> pending_;  // by session, kept from flush to flush
+  std::map<std::uint32_t, Pending> pending_;  // by session
 };
 
 /// A typed reader whose samples are handed to `on_sample` through the dispatcher, and then, once
