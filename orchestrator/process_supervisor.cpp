@@ -4,14 +4,20 @@
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <regex>
+#include <set>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace indisim::orchestrator {
 
@@ -55,6 +61,7 @@ std::optional<std::string> ProcessSupervisor::check() {
     const pid_t result = waitpid(child.pid, &status, WNOHANG);
     if (result != child.pid) continue;
     child.running = false;
+    death_reported_ = true;
     if (WIFSIGNALED(status)) {
       abnormal_exit_ = true;
       return child.name + " process died (signal " + std::to_string(WTERMSIG(status)) + ")";
@@ -68,8 +75,20 @@ std::optional<std::string> ProcessSupervisor::check() {
 }
 
 void ProcessSupervisor::stop_all(double grace_s) {
+  if (!death_reported_ && reap_within(grace_s)) return;
+  signal_running(SIGTERM);
+  if (reap_within(kTerminateGrace_s)) return;
+  signal_running(SIGKILL);
+  for (auto& child : children_) {
+    if (!child.running) continue;
+    waitpid(child.pid, nullptr, 0);
+    child.running = false;
+    abnormal_exit_ = true;
+  }
+}
+
+bool ProcessSupervisor::reap_within(double grace_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
-  bool signalled = false;
   while (true) {
     bool any_running = false;
     for (auto& child : children_) {
@@ -82,26 +101,15 @@ void ProcessSupervisor::stop_all(double grace_s) {
         any_running = true;
       }
     }
-    if (!any_running) return;
-    if (std::chrono::steady_clock::now() >= deadline) {
-      for (auto& child : children_) {
-        if (!child.running) continue;
-        kill(child.pid, signalled ? SIGKILL : SIGTERM);
-      }
-      if (signalled) {
-        for (auto& child : children_) {
-          if (!child.running) continue;
-          waitpid(child.pid, nullptr, 0);
-          child.running = false;
-          abnormal_exit_ = true;
-        }
-        return;
-      }
-      signalled = true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      continue;
-    }
+    if (!any_running) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+void ProcessSupervisor::signal_running(int signal) {
+  for (const auto& child : children_) {
+    if (child.running) kill(child.pid, signal);
   }
 }
 
@@ -113,34 +121,98 @@ std::vector<pid_t> ProcessSupervisor::pids() const {
   return out;
 }
 
-void clean_stale_shared_memory() {
-  // What `fastdds shm clean` (fastdds-tools, shm/clean.py) does, without its Python start-up:
-  // that takes seconds on a loaded machine and pushed failed runs past their 5 s bound. Every Fast
-  // DDS segment ("fastrtps_<16 chars>") and port ("fastrtps_port<N>") has a lock file "<name>_el"
-  // that its live owner holds with flock; a lock file that can be taken has no live owner, so its
-  // files go.
+namespace {
+
+const std::filesystem::path kSharedMemory = "/dev/shm";
+const std::regex kPortLock("^fastrtps_port[0-9]{1,5}_el$");
+
+// The lock files of the Fast DDS segments ("fastrtps_<16 chars>") and ports ("fastrtps_port<N>")
+// in /dev/shm: "<name>_el", which the segment's or port's live owner holds with flock.
+std::vector<std::string> fast_dds_lock_files() {
   const std::regex segment_lock("^fastrtps_[0-9a-z]{16}_el$");
-  const std::regex port_lock("^fastrtps_port[0-9]{1,5}_el$");
-  const std::filesystem::path directory = "/dev/shm";
   std::error_code error;
   std::vector<std::string> lock_files;
-  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+  for (const auto& entry : std::filesystem::directory_iterator(kSharedMemory, error)) {
     const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, segment_lock) || std::regex_match(name, port_lock))
+    if (std::regex_match(name, segment_lock) || std::regex_match(name, kPortLock))
       lock_files.push_back(name);
   }
-  for (const auto& lock_name : lock_files) {
-    const int fd = open((directory / lock_name).c_str(), O_RDWR | O_CLOEXEC);
-    if (fd < 0) continue;
-    if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      const std::string base = lock_name.substr(0, lock_name.size() - 3);
-      std::filesystem::remove(directory / base, error);
-      if (std::regex_match(lock_name, port_lock)) {
-        std::filesystem::remove(directory / ("sem." + base + "_mutex"), error);
-      }
-      std::filesystem::remove(directory / lock_name, error);
+  return lock_files;
+}
+
+// Removes the segment or port of `lock_name`, its semaphore (ports) and the lock file.
+void remove_fast_dds_files(const std::string& lock_name) {
+  std::error_code error;
+  const std::string base = lock_name.substr(0, lock_name.size() - 3);
+  std::filesystem::remove(kSharedMemory / base, error);
+  if (std::regex_match(lock_name, kPortLock)) {
+    std::filesystem::remove(kSharedMemory / ("sem." + base + "_mutex"), error);
+  }
+  std::filesystem::remove(kSharedMemory / lock_name, error);
+}
+
+// True when a process other than this one maps `file` (its path appears in /proc/PID/maps).
+bool mapped_by_another_process(const std::filesystem::path& file) {
+  const std::string own = std::to_string(getpid());
+  std::error_code error;
+  for (const auto& process : std::filesystem::directory_iterator("/proc", error)) {
+    const std::string pid = process.path().filename().string();
+    if (pid == own || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream maps(process.path() / "maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      if (line.find(file.string()) != std::string::npos) return true;
     }
+  }
+  return false;
+}
+
+}  // namespace
+
+void clean_stale_shared_memory() {
+  // What `fastdds shm clean` (fastdds-tools, shm/clean.py) does, without its Python start-up:
+  // that takes seconds on a loaded machine and pushed failed runs past their 5 s bound. A lock
+  // file that can be taken has no live owner, so its files go.
+  for (const auto& lock_name : fast_dds_lock_files()) {
+    const int fd = open((kSharedMemory / lock_name).c_str(), O_RDWR | O_CLOEXEC);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) remove_fast_dds_files(lock_name);
     close(fd);  // releases the lock
+  }
+}
+
+void remove_own_shared_memory() {
+  // This process's locks, from /proc/locks: "1: FLOCK  ADVISORY  WRITE <pid> 00:1b:26001 0 EOF"
+  // (device in hex, inode in decimal); a waiter's line has "->" and does not parse.
+  std::set<std::pair<dev_t, ino_t>> own;
+  std::ifstream table("/proc/locks");
+  std::string line;
+  while (std::getline(table, line)) {
+    char kind[16] = {};
+    long pid = 0;
+    unsigned int device_major = 0, device_minor = 0;
+    unsigned long inode = 0;
+    if (std::sscanf(line.c_str(), "%*d: %15s %*s %*s %ld %x:%x:%lu", kind, &pid, &device_major,
+                    &device_minor, &inode) == 5 &&
+        std::string(kind) == "FLOCK" && pid == getpid()) {
+      own.emplace(makedev(device_major, device_minor), static_cast<ino_t>(inode));
+    }
+  }
+  for (const auto& lock_name : fast_dds_lock_files()) {
+    struct stat file {};
+    if (stat((kSharedMemory / lock_name).c_str(), &file) == 0 &&
+        own.count({file.st_dev, file.st_ino}) > 0)
+      remove_fast_dds_files(lock_name);
+  }
+  // A sender re-creates a port whose listener is gone (Fast DDS opens ports with open-or-create),
+  // without a lock file: one that no other process maps is this process's doing.
+  const std::regex port("^fastrtps_port[0-9]{1,5}$");
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(kSharedMemory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!std::regex_match(name, port) || std::filesystem::exists(kSharedMemory / (name + "_el")))
+      continue;
+    if (!mapped_by_another_process(kSharedMemory / name)) remove_fast_dds_files(name + "_el");
   }
 }
 

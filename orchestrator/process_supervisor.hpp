@@ -28,13 +28,20 @@ class ProcessSupervisor {
   /// (signal 9)" or "plant process exited with status 3". Children that exited 0 after a shutdown
   /// are not reported.
   std::optional<std::string> check();
-  /// Waits up to `grace_s` for every child to exit, then kills and reaps what is left.
+  /// Waits up to `grace_s` for every child to exit (they were told to), then sends SIGTERM to
+  /// what is left and, kTerminateGrace_s later, SIGKILL. Once check() reported a death the others
+  /// were not told (OrchestratorNode::abandon), so they get SIGTERM at once.
   void stop_all(double grace_s);
   /// True when a child ended abnormally (killed by a signal): its shared memory may be left behind.
   bool any_abnormal_exit() const { return abnormal_exit_; }
   std::vector<pid_t> pids() const;
 
  private:
+  static constexpr double kTerminateGrace_s = 1.0;  // s, SIGTERM to SIGKILL
+  /// Reaps the children that exited until none runs or `grace_s` passed; true when none runs.
+  bool reap_within(double grace_s);
+  void signal_running(int signal);
+
   struct Child {
     std::string name;
     pid_t pid = -1;
@@ -42,10 +49,14 @@ class ProcessSupervisor {
   };
   std::vector<Child> children_;
   bool abnormal_exit_ = false;
+  bool death_reported_ = false;
 };
 
 /// Removes the Fast DDS shared-memory segments and ports whose owners died (as `fastdds shm clean`
 /// does): a killed process leaves them in /dev/shm.
 void clean_stale_shared_memory();
+/// Removes the Fast DDS shared-memory segments and ports this process owns, for a process that
+/// leaves without deleting its DDS participant (`indisim run` after a component died).
+void remove_own_shared_memory();
 
 }  // namespace indisim::orchestrator

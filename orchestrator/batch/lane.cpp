@@ -60,9 +60,12 @@ void Lane::launch() {
 void Lane::stop() {
   if (!running_) return;
   running_ = false;
-  if (node_) node_->shutdown(session_);
-  // Let the shutdown sample leave before the participant goes.
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (node_ && !components_died_) {
+    node_->shutdown(session_);
+    // Let the shutdown sample leave before the participant goes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  components_died_ = false;
   node_.reset();
   participant_.reset();
   host_->stop();
@@ -91,9 +94,10 @@ std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
   const auto death = host_->check();
   if (death) {
     spdlog::warn("lane {}{}: {}", number_, host_->where(), *death);
+    components_died_ = true;
     for (const auto index : active_) {
-      node_->fail(dds::RunKey{session_, static_cast<std::uint32_t>(index)},
-                  *death + " (lane " + std::to_string(number_) + host_->where() + ")");
+      node_->abandon(dds::RunKey{session_, static_cast<std::uint32_t>(index)},
+                     *death + " (lane " + std::to_string(number_) + host_->where() + ")");
     }
   }
   for (auto& [key, result] : node_->poll()) {

@@ -44,7 +44,8 @@ class LaneHost {
   virtual void start(std::uint32_t session) = 0;
   /// Non-blocking: why the components stopped serving, once ("plant process died (signal 9)").
   virtual std::optional<std::string> check() = 0;
-  /// Ends the components (they were told to shut down just before).
+  /// Ends the components: they were told to shut down just before, unless check() reported a
+  /// death (then they were not, and are terminated at once).
   virtual void stop() = 0;
   /// True when no component can ever start here again (the worker is gone).
   virtual bool gone() const = 0;
@@ -110,6 +111,7 @@ class Lane {
   bool running_ = false;
   bool draining_ = false;
   bool retired_ = false;
+  bool components_died_ = false;  // in this incarnation: nothing more is published to it
   int death_streak_ = 0;
 };
 

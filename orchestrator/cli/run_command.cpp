@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -194,6 +195,7 @@ int execute_run(const RunOptions& options, bool spawn_components) {
   auto node = std::make_unique<orchestrator::OrchestratorNode>(*participant, dispatcher);
   node->start(orchestrator::RunSpec{key, scenario, out_dir / "trace.csv", options.pace, run_id});
   bool finished = false;
+  bool component_died = false;
   while (!finished) {
     std::this_thread::sleep_for(std::chrono::milliseconds(options.pace > 0 ? 1 : 5));
     if (interrupt_signal != 0)
@@ -204,7 +206,8 @@ int execute_run(const RunOptions& options, bool spawn_components) {
       if (death->rfind("controller:", 0) == 0) {
         spdlog::warn("run {}: {}", run_id, *death);
       } else {
-        node->fail(key, *death);
+        node->abandon(key, *death);
+        component_died = true;
       }
     }
     for (auto& [finished_key, run_result] : node->poll()) {
@@ -212,22 +215,39 @@ int execute_run(const RunOptions& options, bool spawn_components) {
       finished = true;
     }
   }
-  node->shutdown(session);
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  // No dispatched work may run once a node it belongs to is gone: stop the dispatcher first.
-  dispatcher.stop();
-  node.reset();
-  participant.reset();
-  in_process.reset();
-  supervisor.stop_all(1.0);  // children exit within ~0.3 s of RUN_SHUTDOWN
-  if (supervisor.any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  if (component_died) {
+    // Not told over DDS (OrchestratorNode::abandon says why), the others are terminated. Nor are
+    // this process's DDS entities deleted: that sends to every matched peer, the dead one too, and
+    // a port mutex the dead process left locked makes each of those sends wait 1 s (1 to 3 s
+    // measured, past the 5 s bound with the rest). They go with the process; its shared memory and
+    // the dead processes' is removed here.
+    supervisor.stop_all(1.0);  // after a reported death: SIGTERM at once
+    orchestrator::clean_stale_shared_memory();
+    orchestrator::remove_own_shared_memory();
+  } else {
+    node->shutdown(session);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // No dispatched work may run once a node it belongs to is gone: stop the dispatcher first.
+    dispatcher.stop();
+    node.reset();
+    participant.reset();
+    in_process.reset();
+    supervisor.stop_all(1.0);  // children exit within ~0.3 s of RUN_SHUTDOWN
+    if (supervisor.any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  }
   result.run_id = run_id;
   write_text(out_dir / "summary.json", result.to_json());
   print_summary(result, out_dir);
   spdlog::info("run {} ended: {} {}", run_id, result.status, result.reason);
   spdlog::shutdown();
-  if (interrupt_signal != 0) return kExitInterrupted;
-  return result.status == "completed" ? kExitCompleted : kExitFailed;
+  const int exit_code = interrupt_signal != 0          ? kExitInterrupted
+                        : result.status == "completed" ? kExitCompleted
+                                                       : kExitFailed;
+  if (component_died) {
+    std::fflush(nullptr);
+    std::_Exit(exit_code);  // without the DDS teardown, as said above
+  }
+  return exit_code;
 }
 
 void add_run_options(CLI::App& command, RunOptions& options, bool with_mode) {

@@ -52,6 +52,7 @@ struct OrchestratorNode::ActiveRun {
   std::map<std::string, ComponentSeen> components;  // expected components
   Clock::time_point configured_at, first_step_at, last_progress, ending_since;
   std::int64_t out_of_order = 0;
+  bool abandoned = false;  // a process serving the run died: publish nothing more for it
   RunResult result;
 
   const std::string& active_at(std::int64_t step) const {
@@ -430,7 +431,7 @@ void OrchestratorNode::finish(ActiveRun& run, const std::string& status,
   }
   run.phase = ActiveRun::Phase::ending;
   run.ending_since = now;
-  end_run(run);
+  if (!run.abandoned) end_run(run);
 }
 
 void OrchestratorNode::end_run(ActiveRun& run) {
@@ -449,9 +450,20 @@ void OrchestratorNode::end_run(ActiveRun& run) {
 }
 
 void OrchestratorNode::fail(const dds::RunKey& key, const std::string& reason) {
+  fail_from_outside(key, reason, false);
+}
+
+void OrchestratorNode::abandon(const dds::RunKey& key, const std::string& reason) {
+  fail_from_outside(key, reason, true);
+}
+
+void OrchestratorNode::fail_from_outside(const dds::RunKey& key, const std::string& reason,
+                                         bool abandoned) {
   std::lock_guard lock(mutex_);
   auto found = runs_.find(key);
-  if (found != runs_.end()) finish(*found->second, "failed", reason);
+  if (found == runs_.end()) return;
+  found->second->abandoned = found->second->abandoned || abandoned;
+  finish(*found->second, "failed", reason);
 }
 
 bool OrchestratorNode::active() const {
@@ -513,8 +525,11 @@ std::vector<std::pair<dds::RunKey, RunResult>> OrchestratorNode::poll() {
             (seen.status.state() == COMPONENT_DONE || seen.status.state() == COMPONENT_FAILED);
       }
       // Final counters come with DONE; a dead component never sends it, so do not wait long, and
-      // hardly at all for a failed run (its reason is known; the 5 s bound to end it counts).
-      const double wait_for_done_s = run.result.status == "failed" ? 0.3 : 1.0;
+      // hardly at all for a failed run (its reason is known; the 5 s bound to end it counts). An
+      // abandoned run was not told to end, so nothing will come.
+      const double wait_for_done_s = run.abandoned                   ? 0.0
+                                     : run.result.status == "failed" ? 0.3
+                                                                     : 1.0;
       if (all_done || seconds_between(run.ending_since, now) > wait_for_done_s) {
         for (const auto& [name, seen] : run.components) {
           if (!seen.heard) continue;

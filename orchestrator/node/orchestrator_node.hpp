@@ -61,8 +61,15 @@ class OrchestratorNode {
 
   /// Publishes the run's configuration; the run then proceeds on its own.
   void start(const RunSpec& spec);
-  /// Ends a run as failed from outside (a child process died, SIGINT).
+  /// Ends a run as failed from outside (SIGINT, a worker that fell silent); its components are
+  /// told (RUN_END) and their final counters awaited briefly.
   void fail(const dds::RunKey& key, const std::string& reason);
+  /// Ends a run as failed because a process serving it died; nothing more is published for it,
+  /// since its supervisor ends the other processes. Why not tell them: a process killed while it
+  /// held the lock of its Fast DDS shared-memory port leaves that lock taken, and every sample
+  /// sent to it then waits 1 s for the lock (a timeout compiled into Fast DDS 2.9) until discovery
+  /// drops the dead participant, which took 1 to 4 s on a loaded machine.
+  void abandon(const dds::RunKey& key, const std::string& reason);
   /// Checks timeouts and pacing; returns the runs that finished since the last call.
   std::vector<std::pair<dds::RunKey, RunResult>> poll();
   bool active() const;
@@ -82,6 +89,7 @@ class OrchestratorNode {
   void complete_rows(ActiveRun& run);
   void grant(ActiveRun& run);
   void finish(ActiveRun& run, const std::string& status, const std::string& reason);
+  void fail_from_outside(const dds::RunKey& key, const std::string& reason, bool abandoned);
   void end_run(ActiveRun& run);
 
   dds::Writer<RunControl> control_writer_;
