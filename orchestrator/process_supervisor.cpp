@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <set>
 #include <stdexcept>
@@ -125,6 +126,7 @@ namespace {
 
 const std::filesystem::path kSharedMemory = "/dev/shm";
 const std::regex kPortLock("^fastrtps_port[0-9]{1,5}_el$");
+const std::regex kPort("^fastrtps_port[0-9]{1,5}$");
 
 // The lock files of the Fast DDS segments ("fastrtps_<16 chars>") and ports ("fastrtps_port<N>")
 // in /dev/shm: "<name>_el", which the segment's or port's live owner holds with flock.
@@ -151,9 +153,11 @@ void remove_fast_dds_files(const std::string& lock_name) {
   std::filesystem::remove(kSharedMemory / lock_name, error);
 }
 
-// True when a process other than this one maps `file` (its path appears in /proc/PID/maps).
-bool mapped_by_another_process(const std::filesystem::path& file) {
+// The names of the /dev/shm files that processes other than this one map (from /proc/PID/maps).
+std::set<std::string> shared_memory_mapped_by_others() {
   const std::string own = std::to_string(getpid());
+  const std::string prefix = kSharedMemory.string() + "/";
+  std::set<std::string> mapped;
   std::error_code error;
   for (const auto& process : std::filesystem::directory_iterator("/proc", error)) {
     const std::string pid = process.path().filename().string();
@@ -161,10 +165,11 @@ bool mapped_by_another_process(const std::filesystem::path& file) {
     std::ifstream maps(process.path() / "maps");
     std::string line;
     while (std::getline(maps, line)) {
-      if (line.find(file.string()) != std::string::npos) return true;
+      if (const auto at = line.find(prefix); at != std::string::npos)
+        mapped.insert(line.substr(at + prefix.size()));
     }
   }
-  return false;
+  return mapped;
 }
 
 }  // namespace
@@ -205,14 +210,16 @@ void remove_own_shared_memory() {
       remove_fast_dds_files(lock_name);
   }
   // A sender re-creates a port whose listener is gone (Fast DDS opens ports with open-or-create),
-  // without a lock file: one that no other process maps is this process's doing.
-  const std::regex port("^fastrtps_port[0-9]{1,5}$");
+  // without a lock file; such a port that no other process maps has no user left. /proc is read
+  // once, and only when there is such a port.
+  std::optional<std::set<std::string>> mapped_by_others;
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(kSharedMemory, error)) {
     const std::string name = entry.path().filename().string();
-    if (!std::regex_match(name, port) || std::filesystem::exists(kSharedMemory / (name + "_el")))
+    if (!std::regex_match(name, kPort) || std::filesystem::exists(kSharedMemory / (name + "_el")))
       continue;
-    if (!mapped_by_another_process(kSharedMemory / name)) remove_fast_dds_files(name + "_el");
+    if (!mapped_by_others) mapped_by_others = shared_memory_mapped_by_others();
+    if (mapped_by_others->count(name) == 0) remove_fast_dds_files(name + "_el");
   }
 }
 

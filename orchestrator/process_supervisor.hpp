@@ -55,8 +55,10 @@ class ProcessSupervisor {
 /// Removes the Fast DDS shared-memory segments and ports whose owners died (as `fastdds shm clean`
 /// does): a killed process leaves them in /dev/shm.
 void clean_stale_shared_memory();
-/// Removes the Fast DDS shared-memory segments and ports this process owns, for a process that
-/// leaves without deleting its DDS participant (`indisim run` after a component died).
+/// Removes the Fast DDS shared-memory segments and ports this process owns, and the ports without
+/// a lock file that no other process maps (re-created by a sender after their listener left), for
+/// a process that leaves without deleting its DDS participant (`indisim run` after a component
+/// died).
 void remove_own_shared_memory();
 
 }  // namespace indisim::orchestrator
