@@ -64,14 +64,20 @@ void BM_PlantPeriodCitation(benchmark::State& state) {
 void BM_PlantPeriodCitationAdams(benchmark::State& state) {
   integrate_periods(state, "citation_3211.yaml", {"plant.integrator.method=adams"});
 }
+// The Bebop 2 spinning on two rotors (seed 001), one 2 ms period with its 1 kHz truth grid.
+void BM_PlantPeriodBebop2(benchmark::State& state) {
+  integrate_periods(state, "bebop_two_rotor_loss.yaml");
+}
 BENCHMARK(BM_PlantPeriodLinear);
 BENCHMARK(BM_PlantPeriodCitation);
 BENCHMARK(BM_PlantPeriodCitationAdams);
+BENCHMARK(BM_PlantPeriodBebop2);
 
 // The sensor emulator at one control instant with a sensor profile: the Citation scenario's default
-// (ideal) or the full seed 000 Table 2 profile (phlab).
-void BM_CitationSensors(benchmark::State& state, const std::string& profile) {
-  const auto s = scenario_for("citation_3211.yaml", {"sensors.profile=" + profile});
+// (ideal) or the full seed 000 Table 2 profile (phlab); the Bebop 2 with OptiTrack positions.
+void measure_instants(benchmark::State& state, const std::string& file,
+                      const std::string& profile) {
+  const auto s = scenario_for(file, {"sensors.profile=" + profile});
   config::LoadContext context;
   const config::ParamReader root(s.root, "", context);
   sensors::SensorEmulator emulator(
@@ -97,12 +103,19 @@ void BM_CitationSensors(benchmark::State& state, const std::string& profile) {
     benchmark::DoNotOptimize(values.data());
   }
 }
+void BM_CitationSensors(benchmark::State& state, const std::string& profile) {
+  measure_instants(state, "citation_3211.yaml", profile);
+}
 BENCHMARK_CAPTURE(BM_CitationSensors, ideal, std::string("ideal"));
 BENCHMARK_CAPTURE(BM_CitationSensors, phlab, std::string("phlab"));
+void BM_Bebop2Sensors(benchmark::State& state) {
+  measure_instants(state, "bebop_two_rotor_loss.yaml", "optitrack");
+}
+BENCHMARK(BM_Bebop2Sensors);
 
-// One control-law evaluation of each Citation controller type.
-void BM_CitationController(benchmark::State& state, const std::string& type) {
-  const auto s = scenario_for("citation_3211.yaml", {"controller.type=" + type});
+// One control-law evaluation of a controller type on its scenario's initial truth.
+void control_steps(benchmark::State& state, const std::string& file, const std::string& type) {
+  const auto s = scenario_for(file, {"controller.type=" + type});
   config::LoadContext context;
   const config::ParamReader root(s.root, "", context);
   const YAML::Node plant_node = s.root["plant"];
@@ -121,9 +134,17 @@ void BM_CitationController(benchmark::State& state, const std::string& type) {
     benchmark::DoNotOptimize(command.data());
   }
 }
+void BM_CitationController(benchmark::State& state, const std::string& type) {
+  control_steps(state, "citation_3211.yaml", type);
+}
 BENCHMARK_CAPTURE(BM_CitationController, indi, std::string("indi"));
 BENCHMARK_CAPTURE(BM_CitationController, indi_plus, std::string("indi_plus"));
 BENCHMARK_CAPTURE(BM_CitationController, pid, std::string("pid"));
+void BM_Bebop2Controller(benchmark::State& state, const std::string& type) {
+  control_steps(state, "bebop_two_rotor_loss.yaml", type);
+}
+BENCHMARK_CAPTURE(BM_Bebop2Controller, indi_ftc, std::string("indi_ftc"));
+BENCHMARK_CAPTURE(BM_Bebop2Controller, lqr_relaxed_hover, std::string("lqr_relaxed_hover"));
 
 // Formatting and writing one Citation trace row. This runs on the trace writer's own thread, beside
 // the simulation; the simulation thread only copies the row (the loop waits for the formatter when

@@ -9,13 +9,15 @@ namespace {
 
 ReferenceShape load_shape(const config::ParamReader& block) {
   ReferenceShape s;
-  const std::string kind = block.text(
-      "type", "step", {"constant", "step", "doublet", "multistep_3211", "smooth_doublet"});
+  const std::string kind =
+      block.text("type", "step",
+                 {"constant", "step", "doublet", "multistep_3211", "smooth_doublet", "setpoints"});
   // Keys of the other shapes are ignored with a warning (an error with --set), like any variant's
   // keys.
   static const std::set<std::string> kShapeKeys = {
-      "value",  "initial", "t_step_s", "t_start_s", "half_width_s",  "amplitude",
-      "unit_s", "repeats", "gap_s",    "rise_s",    "alternate_sign"};
+      "value",          "initial", "t_step_s", "t_start_s",      "half_width_s",
+      "amplitude",      "unit_s",  "repeats",  "gap_s",          "rise_s",
+      "alternate_sign", "times_s", "values",   "time_constant_s"};
   block.context().tolerate(block.path(), kShapeKeys, block.key_path("type") + " " + kind);
   const config::Spec time{.unit = "s", .min = 0};
   const config::Spec positive_time{.unit = "s", .min = 0, .min_open = true};
@@ -41,6 +43,19 @@ ReferenceShape load_shape(const config::ParamReader& block) {
     s.repeats = static_cast<int>(block.integer("repeats", 1, config::Spec{.min = 1, .max = 1000}));
     s.gap_s = block.real("gap_s", 0.0, time);
     s.alternate_sign = block.flag("alternate_sign", false);
+  } else if (kind == "setpoints") {
+    s.kind = ReferenceShape::Kind::setpoints;
+    s.initial = block.real("initial", 0.0);
+    const Eigen::VectorXd times = block.vector("times_s", Eigen::VectorXd(0), -1, time);
+    const Eigen::VectorXd values = block.vector("values", Eigen::VectorXd(0), -1);
+    if (times.size() == 0) block.fail("times_s", "a list of set-point times is required");
+    if (values.size() != times.size()) block.fail("values", "needs one value per entry of times_s");
+    for (Eigen::Index j = 1; j < times.size(); ++j) {
+      if (!(times[j] > times[j - 1])) block.fail("times_s", "times must increase");
+    }
+    s.times_s.assign(times.data(), times.data() + times.size());
+    s.values.assign(values.data(), values.data() + values.size());
+    s.time_constant_s = block.real("time_constant_s", 0.0, time);
   } else {
     s.kind = ReferenceShape::Kind::multistep_3211;
     s.t_start_s = block.real("t_start_s", 1.0, time);
@@ -97,6 +112,17 @@ double ReferenceShape::value_at(double t) const {
       if (in_cycle < 7) return -amplitude;
       return 0;
     }
+    case Kind::setpoints: {
+      double out = initial;
+      double previous = initial;
+      for (std::size_t j = 0; j < times_s.size() && t >= times_s[j]; ++j) {
+        const double response =
+            time_constant_s > 0 ? 1.0 - std::exp(-(t - times_s[j]) / time_constant_s) : 1.0;
+        out += (values[j] - previous) * response;
+        previous = values[j];
+      }
+      return out;
+    }
   }
   return 0;
 }
@@ -116,7 +142,10 @@ ReferenceGenerator::ReferenceGenerator(const config::ParamReader& block, const S
                                                            "gap_s",
                                                            "rise_s",
                                                            "relative_to_initial",
-                                                           "alternate_sign"};
+                                                           "alternate_sign",
+                                                           "times_s",
+                                                           "values",
+                                                           "time_constant_s"};
   bool single = block.keys().empty();
   for (const auto& key : block.keys()) {
     for (const auto& single_key : kSingleFormKeys) single = single || key == single_key;

@@ -21,6 +21,11 @@
 //   smooth_doublet  t_start_s, half_width_s, amplitude, rise_s: a doublet whose edges are cosine
 //   ramps of
 //                   duration rise_s (smooth pitch-rate doublets, seed 002 Fig. 2)
+//   setpoints       times_s [t_1 < t_2 < ...] (s, >= 0) and values [v_1, v_2, ...] (as many):
+//                   initial (default 0) before t_1, v_j from t_j on; time_constant_s tau (>= 0,
+//                   default 0) smooths the steps by a first-order filter started at rest on
+//                   `initial`: initial + sum_j (v_j - v_j-1)(1 - exp(-(t - t_j)/tau)) for t >= t_j
+//                   (seed 001 VIII.A: set points every 3 s through a 1 s filter)
 // Every shape also takes `relative_to_initial` (default false): when true, the signal's initial
 // truth (the trimmed value at t = 0, itself a pure function of the scenario) is added, so a pitch
 // maneuver is flown about the trim attitude instead of about zero.
@@ -37,7 +42,7 @@
 namespace indisim::orchestrator {
 
 struct ReferenceShape {
-  enum class Kind { constant, step, doublet, multistep_3211, smooth_doublet };
+  enum class Kind { constant, step, doublet, multistep_3211, smooth_doublet, setpoints };
   Kind kind = Kind::constant;
   double value = 0;         // constant / step final value
   double initial = 0;       // step initial value
@@ -50,6 +55,9 @@ struct ReferenceShape {
   double rise_s = 0.1;  // s
   bool relative_to_initial = false;
   bool alternate_sign = false;
+  std::vector<double> times_s;  // setpoints: s, ascending
+  std::vector<double> values;   // setpoints: one per time
+  double time_constant_s = 0;   // s, setpoints smoothing (0: steps)
 
   double value_at(double t_s) const;
 };

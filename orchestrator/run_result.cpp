@@ -97,6 +97,7 @@ std::string RunResult::to_json() const {
   out += "  \"rms\": " + pairs(rms) + ",\n";
   out += "  \"crashed\": " + std::string(crashed ? "true" : "false") + ",\n";
   out += "  \"crash_reason\": " + json_string(crash_reason) + ",\n";
+  out += "  \"at_crash\": " + pairs(at_crash) + ",\n";
   out += "  \"max_abs\": " + pairs(max_abs) + ",\n";
   out += "  \"controller\": " + pairs(controller) + ",\n";
   out += "  \"swaps\": [";

@@ -5,7 +5,8 @@
 // referenced signal; seed 000: phi + theta + beta in rad; the linear system: the sum over its
 // states); max_abs.<sig> = max over the rows flown of |truth| for every truth signal;
 // controller.<name>_<unit> = the final diagnostic outputs of the controller in charge (an addition
-// to DESIGN.md's "at least" fields, e.g. "controller": { "rate_lag_samples": 9 }).
+// to DESIGN.md's "at least" fields, e.g. "controller": { "rate_lag_samples": 9 }); at_crash = the
+// truth of the row that crashed.
 #pragma once
 
 #include <cmath>
@@ -67,6 +68,9 @@ struct RunResult {
   double startup_s = 0;
   bool crashed = false;
   std::string crash_reason;
+  // The truth at the row where the run crashed, keyed "<sig>_at_crash_<unit>" (e.g.
+  // "V_wind_at_crash_m_s", seed 001's wind speed at the loss of control); empty without a crash.
+  std::vector<std::pair<std::string, double>> at_crash;
   std::vector<std::pair<std::string, double>> rms;      // signal -> rms, then "total"
   std::vector<std::pair<std::string, double>> max_abs;  // signal -> max |truth|
   // The diagnostic outputs (controller/controller.hpp) of the controller in charge at the last row

@@ -122,6 +122,7 @@ double TimeProfile::value(double t_s) const {
 DisturbanceParams load_disturbance_params(const config::ParamReader& block) {
   DisturbanceParams params;
   params.wind_earth = block.vector("wind_earth_m_s", params.wind_earth, 3, {.unit = "m/s"});
+  params.wind_profile = load_profiles(block.child("wind_profile_m_s"), "m/s");
 
   const config::ParamReader turbulence = block.child("turbulence");
   DrydenParams& dryden = params.turbulence;
@@ -249,8 +250,10 @@ void Disturbances::prepare_until(Nanoseconds t) {
   prepared_until_ = t;
 }
 
-Eigen::Vector3d Disturbances::wind_earth(double /*t_s*/) const {
-  return params_.wind_earth;
+Eigen::Vector3d Disturbances::wind_earth(double t_s) const {
+  return params_.wind_earth + Eigen::Vector3d(params_.wind_profile[0].value(t_s),
+                                              params_.wind_profile[1].value(t_s),
+                                              params_.wind_profile[2].value(t_s));
 }
 
 Eigen::Matrix<double, 6, 1> Disturbances::gust_body(double t_s) const {
@@ -281,8 +284,9 @@ bool Disturbances::any() const {
     return std::any_of(profiles.begin(), profiles.end(),
                        [](const TimeProfile& profile) { return !profile.pieces.empty(); });
   };
-  return !params_.wind_earth.isZero(0.0) || params_.turbulence.enabled ||
-         has_pieces(params_.force_body) || has_pieces(params_.moment_body);
+  return !params_.wind_earth.isZero(0.0) || has_pieces(params_.wind_profile) ||
+         params_.turbulence.enabled || has_pieces(params_.force_body) ||
+         has_pieces(params_.moment_body);
 }
 
 }  // namespace indisim::plant

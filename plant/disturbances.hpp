@@ -1,11 +1,11 @@
-// Disturbance inputs of the plant: constant wind in the earth frame, Dryden turbulence
-// (MIL-F-8785C forming filters, shared/reference MODELS.md section 5) and injected body forces and
-// moments as time functions.
+// Disturbance inputs of the plant: wind in the earth frame (constant plus a time profile), Dryden
+// turbulence (MIL-F-8785C forming filters, shared/reference MODELS.md section 5) and injected body
+// forces and moments as time functions.
 //
 // Inputs:  the run seed (turbulence streams "plant.turbulence.<axis>", axis u, v, w, p), the
 //          parameters below.
 // Outputs: pure functions of simulated time t (s):
-//            wind_earth(t)  m/s, earth NED, constant wind;
+//            wind_earth(t)  m/s, earth NED: the constant wind plus the wind profile at t;
 //            gust_body(t)   turbulence [u_g v_g w_g] m/s and [p_g q_g r_g] rad/s, body FRD:
 //                           the motion of the air, so the air-relative velocity is
 //                           v_body − [u_g v_g w_g] and the air-relative rates are
@@ -43,6 +43,9 @@
 //
 // Parameters (keys under `plant.disturbances`):
 //   wind_earth_m_s: [n, e, d]         m/s, constant wind, earth NED (default 0)
+//   wind_profile_m_s: {x|y|z: [...]}  m/s, added to it: pieces as for force_body_N below on the
+//                                     earth axes x north, y east, z down (ramps make a wind that
+//                                     grows in time, sums of ramps any piecewise-linear schedule)
 //   turbulence:
 //     enabled: bool                    default false
 //     sigma_m_s: σ or [σ_u, σ_v, σ_w]  m/s, ≥ 0, default 1
@@ -99,12 +102,14 @@ struct DrydenParams {
 
 struct DisturbanceParams {
   Eigen::Vector3d wind_earth = Eigen::Vector3d::Zero();  // m/s, earth NED
+  std::array<TimeProfile, 3> wind_profile;               // m/s, earth NED, added to wind_earth
   DrydenParams turbulence;
   std::array<TimeProfile, 3> force_body;   // N, body FRD
   std::array<TimeProfile, 3> moment_body;  // N m, body FRD
 };
 
-/// Loads `plant.disturbances` (wind_earth_m_s, turbulence.*, force_body_N.{x,y,z},
+/// Loads `plant.disturbances` (wind_earth_m_s, wind_profile_m_s.{x,y,z}, turbulence.*,
+/// force_body_N.{x,y,z},
 /// moment_body_Nm.{x,y,z}).
 DisturbanceParams load_disturbance_params(const config::ParamReader& block);
 

@@ -265,6 +265,9 @@ void OrchestratorNode::complete_rows(ActiveRun& run) {
     if (slot.crashed) {
       run.result.crashed = true;
       run.result.crash_reason = slot.crash_reason;
+      for (std::size_t i = 0; i < s.truth.size(); ++i) {
+        run.result.at_crash.emplace_back(column_name(s.truth[i], "_at_crash"), slot.truth[i]);
+      }
       finish(run, "completed", "");
       return;
     }

@@ -5,6 +5,7 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     bad_config_test.cpp
     determinism_test.cpp
     exactness_test.cpp
+    bebop2_test.cpp
     failure_test.cpp
     lockstep_test.cpp
   LIBS Eigen3::Eigen)

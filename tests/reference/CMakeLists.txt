@@ -14,3 +14,4 @@ indisim_add_test(NAME citation_pitch_rate_test LABEL reference SERIAL TIMEOUT 30
 indisim_add_test(NAME citation_tables_test LABEL reference SERIAL ONE_PROCESS TIMEOUT 1200
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/citation_tables_test.cpp
   LIBS yaml-cpp)
+include(bebop2.cmake)

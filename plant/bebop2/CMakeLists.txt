@@ -1,0 +1,1 @@
+target_sources(indisim_plant PRIVATE bebop2_model.cpp)
