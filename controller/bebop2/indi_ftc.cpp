@@ -136,7 +136,10 @@ IndiFtcController::IndiFtcController(const IndiFtcParams& params,
       h3_filter_(params.filter_time_constant_s, period_s_),
       output_rate_filter_{FirstOrderLowPass(params.filter_time_constant_s, period_s_),
                           FirstOrderLowPass(params.filter_time_constant_s, period_s_),
-                          FirstOrderLowPass(params.filter_time_constant_s, period_s_)} {
+                          FirstOrderLowPass(params.filter_time_constant_s, period_s_)},
+      output_rate_difference_{indi::BackwardDifference<double>(period_s_),
+                              indi::BackwardDifference<double>(period_s_),
+                              indi::BackwardDifference<double>(period_s_)} {
   if (fault_mode_ == FlightMode::two_opposing) {
     if (!onboard.faults.two_opposing()) {
       throw std::invalid_argument(
@@ -205,8 +208,10 @@ void IndiFtcController::step(const ControllerInput& input, std::span<double> com
     eta1_ = std::nan("");
   }
   y2_ = y2;
-  if (previous_mode_ != mode) {
-    // A new mode has other outputs: their filters start afresh (no difference across the switch).
+  // A new mode has other outputs: their filters start afresh, and the first sample is pushed
+  // twice, x(t_-1) = x(t_0), so there is no difference across the switch (as at step 0).
+  const bool new_mode = previous_mode_ != mode;
+  if (new_mode) {
     for (auto& filter : output_rate_filter_) {
       filter = FirstOrderLowPass(params_.filter_time_constant_s, period_s_);
     }
@@ -214,8 +219,8 @@ void IndiFtcController::step(const ControllerInput& input, std::span<double> com
   std::array<double, 3> rate_dd{};
   for (std::size_t i = 0; i < 3; ++i) {
     const double filtered = output_rate_filter_[i].step(rate[i]);
-    rate_dd[i] = previous_mode_ == mode ? (filtered - previous_output_rate_[i]) / period_s_ : 0.0;
-    previous_output_rate_[i] = filtered;
+    if (new_mode) output_rate_difference_[i].push(filtered);
+    rate_dd[i] = output_rate_difference_[i].update(filtered);  // the filtered y_dd
   }
   previous_mode_ = mode;
 

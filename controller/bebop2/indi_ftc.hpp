@@ -52,6 +52,7 @@
 #include "controller/controller.hpp"
 #include "controller/controller_registry.hpp"
 #include "controller/first_order_low_pass.hpp"
+#include "controller/indi/backward_difference.hpp"
 #include "vehicles/bebop2/bebop2_params.hpp"
 
 namespace indisim::controller::bebop2 {
@@ -132,7 +133,7 @@ class IndiFtcController final : public Controller {
   FirstOrderLowPass r33_filter_;
   FirstOrderLowPass h3_filter_;
   std::array<FirstOrderLowPass, 3> output_rate_filter_;  // y_dot_2, y_dot_3, r
-  std::array<double, 3> previous_output_rate_{};
+  std::array<indi::BackwardDifference<double>, 3> output_rate_difference_;
   std::optional<FlightMode> previous_mode_;  // of the latest step; none before the first
   double eta1_ = 0;
   double y2_ = 0;

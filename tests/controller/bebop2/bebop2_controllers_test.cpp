@@ -17,6 +17,7 @@
 #include "controller/first_order_low_pass.hpp"
 #include "controller/riccati.hpp"
 #include "plant/bebop2/bebop2_model.hpp"
+#include "tests/allocation_counter.hpp"
 
 namespace indisim::controller::bebop2 {
 namespace {
@@ -179,6 +180,31 @@ TEST(IndiFtc, ModeFollowsTheConfiguredFault) {
   explicit_mode.mode = FlightMode::two_opposing;
   EXPECT_THROW(IndiFtcController(explicit_mode, with_lost({0, 1}), h.context),
                std::invalid_argument);
+}
+
+// step() allocates nothing, in each INDI mode, across a mode switch at the fault time, with the
+// on-board estimator, and for the LQR.
+TEST(IndiFtc, SteppingDoesNotAllocate) {
+  Harness h;
+  set_state(h);
+  IndiFtcParams estimated;
+  estimated.estimator.kind = EstimatorKind::complementary;
+  std::vector<std::unique_ptr<Controller>> controllers;
+  controllers.push_back(
+      std::make_unique<IndiFtcController>(IndiFtcParams{}, with_lost({1, 3}, 0.004), h.context));
+  controllers.push_back(
+      std::make_unique<IndiFtcController>(IndiFtcParams{}, with_lost({2}), h.context));
+  controllers.push_back(std::make_unique<IndiFtcController>(estimated, with_lost({}), h.context));
+  controllers.push_back(std::make_unique<LqrRelaxedHoverController>(LqrRelaxedHoverParams{},
+                                                                    with_lost({1, 3}), h.context));
+  g_allocations = 0;
+  g_count_allocations = true;
+  for (std::int64_t k = 0; k < 10; ++k) {
+    h.set("X", 0.1 + 0.01 * static_cast<double>(k));  // new position samples for the estimator
+    for (auto& controller : controllers) h.step(*controller, k);
+  }
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations.load(), 0);
 }
 
 // Rotors 1 and 3 lost instead (s_l = -1, chi = -|chi|, eq. (33)): the remaining rotors 2 and 4 are

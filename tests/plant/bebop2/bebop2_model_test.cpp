@@ -8,6 +8,7 @@
 
 #include "plant/bebop2/bebop2_model.hpp"
 #include "plant/integrator.hpp"
+#include "tests/allocation_counter.hpp"
 
 namespace indisim::plant::bebop2 {
 namespace {
@@ -273,6 +274,29 @@ TEST(Bebop2Model, EnvelopeJudgesGroundTiltAndDistance) {
   Eigen::VectorXd away = y;
   away[layout.index("X")] = 10.5;
   EXPECT_NE(model.envelope_violation(away).value_or("").find("from its start"), std::string::npos);
+}
+
+// derivatives() and outputs() allocate nothing, on both aerodynamic models, with a wind.
+TEST(Bebop2Model, DerivativesAndOutputsDoNotAllocate) {
+  DisturbanceParams d;
+  d.wind_earth = Eigen::Vector3d(3.0, 1.0, 0.0);
+  const Disturbances wind(d, 1);
+  Bebop2Params identified = table_i({1, 3});
+  identified.vehicle.aero.model = vehicles::bebop2::Bebop2Aerodynamics::Model::sun_de_visser;
+  const Bebop2Model simple(table_i({1, 3}), &wind);
+  const Bebop2Model full(identified, &wind);
+  Eigen::VectorXd xdot(kStateSize), y(simple.truth_signals().size());
+  const Eigen::VectorXd x = full.initial_state();
+  const Eigen::VectorXd u = full.initial_command();
+  g_allocations = 0;
+  g_count_allocations = true;
+  for (const Bebop2Model* model : {&simple, &full}) {
+    model->derivatives(0.1, x, u, xdot);
+    model->outputs(0.1, x, u, y);
+  }
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(xdot.sum() + y.sum()));
 }
 
 }  // namespace
