@@ -4,4 +4,4 @@ target_link_libraries(indisim_dds_ping_pong PRIVATE indisim_idl fastrtps fastcdr
 
 add_executable(indisim_components_bench components_bench.cpp)
 target_compile_definitions(indisim_components_bench PRIVATE INDISIM_CONFIG_DIR="${INDISIM_CONFIG_DIR}")
-target_link_libraries(indisim_components_bench PRIVATE indisim_scenario benchmark::benchmark)
+target_link_libraries(indisim_components_bench PRIVATE indisim_orchestrator benchmark::benchmark)

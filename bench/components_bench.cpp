@@ -7,10 +7,11 @@
 #include <vector>
 
 #include "controller/controller_factory.hpp"
-#include "orchestrator/scenario.hpp"
+#include "orchestrator/component_builders.hpp"
 #include "orchestrator/trace_writer.hpp"
 #include "plant/plant_factory.hpp"
 #include "plant/plant_runner.hpp"
+#include "scenario/composition.hpp"
 #include "sensors/sensor_emulator.hpp"
 #include "sensors/truth_history.hpp"
 
@@ -18,20 +19,21 @@ namespace {
 
 using namespace indisim;
 
-orchestrator::Scenario scenario_for(const std::string& file, const std::vector<std::string>& sets) {
+scenario::Scenario scenario_for(const std::string& file, const std::vector<std::string>& sets) {
   config::LoadContext context;
-  const YAML::Node root = orchestrator::resolve_scenario_file(
+  const YAML::Node root = scenario::resolve_scenario_file(
       std::string(INDISIM_CONFIG_DIR) + "/scenarios/" + file, sets, context);
   return orchestrator::load_scenario(root, context);
 }
 
-plant::PlantRunner make_runner(const orchestrator::Scenario& s) {
+plant::PlantRunner make_runner(const scenario::Scenario& s) {
   config::LoadContext context;
   const config::ParamReader root(s.root, "", context);
-  plant::PlantSetup setup = plant::build_plant(root.child("plant"), s.seed);
-  const auto sensors = sensors::load_sensor_params(root.child("sensors"), s.truth, s.actuators);
+  plant::PlantSetup setup = plant::build_plant(root.child("plant"), s.facts.seed);
+  const auto sensors =
+      sensors::load_sensor_params(root.child("sensors"), s.facts.truth, s.facts.actuators);
   return plant::PlantRunner(std::move(setup.disturbances), std::move(setup.model), setup.integrator,
-                            sensors.command, s.period, setup.output_step);
+                            sensors.command, s.facts.period, setup.output_step);
 }
 
 // One control period of plant integration (the solver restarted for the new command) and output
@@ -81,15 +83,16 @@ void measure_instants(benchmark::State& state, const std::string& file,
   config::LoadContext context;
   const config::ParamReader root(s.root, "", context);
   sensors::SensorEmulator emulator(
-      sensors::load_sensor_params(root.child("sensors"), s.truth, s.actuators), s.truth, s.seed);
-  sensors::TruthHistory history(s.truth.size(), emulator.history_needed(s.period));
+      sensors::load_sensor_params(root.child("sensors"), s.facts.truth, s.facts.actuators),
+      s.facts.truth, s.facts.seed);
+  sensors::TruthHistory history(s.facts.truth.size(), emulator.history_needed(s.facts.period));
   auto runner = make_runner(s);
   plant::TruthSegment segment;
   runner.initial_segment(segment);
   history.append(segment.times, segment.values);
-  std::vector<double> values(s.truth.size());
-  std::vector<std::uint8_t> stale(s.truth.size());
-  std::vector<Nanoseconds> times(s.truth.size());
+  std::vector<double> values(s.facts.truth.size());
+  std::vector<std::uint8_t> stale(s.facts.truth.size());
+  std::vector<Nanoseconds> times(s.facts.truth.size());
   const Eigen::VectorXd trim = runner.model().initial_command();
   std::vector<double> command(trim.data(), trim.data() + trim.size());
   std::int64_t k = 0;
@@ -99,7 +102,7 @@ void measure_instants(benchmark::State& state, const std::string& file,
     history.append(segment.times, segment.values);
     state.ResumeTiming();
     ++k;
-    emulator.measure(k * s.period, history, values, stale, times);
+    emulator.measure(k * s.facts.period, history, values, stale, times);
     benchmark::DoNotOptimize(values.data());
   }
 }
@@ -119,16 +122,17 @@ void control_steps(benchmark::State& state, const std::string& file, const std::
   config::LoadContext context;
   const config::ParamReader root(s.root, "", context);
   const YAML::Node plant_node = s.root["plant"];
-  const controller::ControllerContext ctx{s.truth, s.references, s.actuators, s.period,
-                                          &plant_node};
-  auto controller = controller::build_controller(root.child("controller"), s.plant_model, ctx);
-  std::vector<double> measured = s.initial_truth;
+  const controller::ControllerContext ctx{s.facts.truth, s.facts.references, s.facts.actuators,
+                                          s.facts.period, &plant_node};
+  auto controller =
+      controller::build_controller(root.child("controller"), s.facts.plant_model, ctx);
+  std::vector<double> measured = s.facts.initial_truth;
   std::vector<std::uint8_t> stale(measured.size(), 0);
-  std::vector<double> reference(s.references.size(), 0.0);
-  std::vector<double> applied(s.actuators.size(), 0.0), command(s.actuators.size());
+  std::vector<double> reference(s.facts.references.size(), 0.0);
+  std::vector<double> applied(s.facts.actuators.size(), 0.0), command(s.facts.actuators.size());
   std::int64_t k = 0;
   for (auto _ : state) {
-    controller::ControllerInput input{k, k * s.period, measured, stale, reference, applied};
+    controller::ControllerInput input{k, k * s.facts.period, measured, stale, reference, applied};
     controller->step(input, command);
     ++k;
     benchmark::DoNotOptimize(command.data());
@@ -152,15 +156,16 @@ BENCHMARK_CAPTURE(BM_Bebop2Controller, lqr_relaxed_hover, std::string("lqr_relax
 void BM_TraceRowCitation(benchmark::State& state) {
   const auto s = scenario_for("citation_3211.yaml", {});
   const auto file = std::filesystem::temp_directory_path() / "indisim_bench_trace.csv";
-  orchestrator::TraceWriter writer(file, s.truth, s.references, s.truth, s.actuators);
-  std::vector<double> truth = s.initial_truth;
-  const std::vector<double> reference(s.references.size(), 0.1);
+  orchestrator::TraceWriter writer(file, s.facts.truth, s.facts.references, s.facts.truth,
+                                   s.facts.actuators);
+  std::vector<double> truth = s.facts.initial_truth;
+  const std::vector<double> reference(s.facts.references.size(), 0.1);
   const std::vector<std::uint8_t> stale(truth.size(), 0);
-  const std::vector<double> command(s.actuators.size(), 0.01);
+  const std::vector<double> command(s.facts.actuators.size(), 0.01);
   std::int64_t k = 0;
   for (auto _ : state) {
     truth[0] += 1e-3;  // values of full precision, as a run's are
-    writer.write_row(k++ * s.period, truth, reference, truth, stale, command);
+    writer.write_row(k++ * s.facts.period, truth, reference, truth, stale, command);
   }
   writer.close();
   std::filesystem::remove(file);

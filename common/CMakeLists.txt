@@ -2,7 +2,9 @@
 add_library(indisim_common STATIC
   config.cpp
   random.cpp
+  run_facts.cpp
   signals.cpp
+  swap_schedule.cpp
   time.cpp
 )
 target_link_libraries(indisim_common PUBLIC Eigen3::Eigen yaml-cpp)

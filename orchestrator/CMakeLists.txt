@@ -1,21 +1,29 @@
-# Scenario loading, references, scoring, traces: plain C++, no DDS (linked by every node).
-add_library(indisim_scenario STATIC
-  reference.cpp
+# The orchestrator: wiring of every component for validation, row assembly and scoring, traces, the
+# run watchdog, the orchestrator node, the run driver, and the CLI that only parses options.
+add_library(indisim_orchestrator STATIC
+  component_builders.cpp
+  node/orchestrator_node.cpp
+  node_driver.cpp
+  process_supervisor.cpp
+  row_assembler.cpp
+  run_driver.cpp
   run_result.cpp
-  scenario.cpp
+  run_watchdog.cpp
+  swap_client.cpp
   trace_writer.cpp
 )
-target_compile_definitions(indisim_scenario PRIVATE INDISIM_CONFIG_DIR="${INDISIM_CONFIG_DIR}")
-target_link_libraries(indisim_scenario PUBLIC indisim_common indisim_plant indisim_sensors indisim_controller)
+target_link_libraries(indisim_orchestrator PUBLIC
+  indisim_scenario indisim_plant_node indisim_sensors_node indisim_controller_node indisim_dds
+  spdlog::spdlog)
 
 add_subdirectory(analysis)
 add_subdirectory(batch)
 
-add_library(indisim_orchestrator_node STATIC
-  node/orchestrator_node.cpp
-  process_supervisor.cpp
-)
-target_link_libraries(indisim_orchestrator_node PUBLIC indisim_scenario indisim_dds spdlog::spdlog)
+# `indisim analyze`: the stability tools' command line.
+add_library(indisim_analyze_command STATIC cli/analyze_command.cpp)
+target_link_libraries(indisim_analyze_command PUBLIC indisim_analysis CLI11::CLI11)
+# Default location of scripts/plot_stability.py (overridable with --plot-script).
+target_compile_definitions(indisim_analyze_command PRIVATE INDISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(indisim
   cli/batch_command.cpp
@@ -27,5 +35,4 @@ add_executable(indisim
   cli/swap_command.cpp
 )
 target_link_libraries(indisim PRIVATE
-  indisim_orchestrator_node indisim_plant_node indisim_sensors_node indisim_controller_node
-  indisim_analysis indisim_batch CLI11::CLI11 spdlog::spdlog)
+  indisim_orchestrator indisim_analyze_command indisim_batch CLI11::CLI11 spdlog::spdlog)

@@ -85,7 +85,7 @@ std::string RunResult::to_json() const {
     return out + (items.empty() ? "}" : " }");
   };
   std::string out = "{\n";
-  out += "  \"status\": " + json_string(status) + ",\n";
+  out += "  \"status\": " + json_string(std::string(to_string(status))) + ",\n";
   out += "  \"reason\": " + json_string(reason) + ",\n";
   out += "  \"run_id\": " + json_string(run_id) + ",\n";
   out += "  \"scenario\": " + json_string(scenario) + ",\n";
@@ -110,7 +110,9 @@ std::string RunResult::to_json() const {
   out += "  \"joins\": [";
   for (std::size_t i = 0; i < joins.size(); ++i) {
     out += (i ? ", " : " ") + std::string("{ \"name\": ") + json_string(joins[i].name) +
-           ", \"step\": " + std::to_string(joins[i].step) + " }";
+           ", \"step\": " + std::to_string(joins[i].step);
+    if (!joins[i].file.empty()) out += ", \"file\": " + json_string(joins[i].file);
+    out += " }";
   }
   out += joins.empty() ? "],\n" : " ],\n";
   out += "  \"standbys\": {";

@@ -17,6 +17,7 @@
 
 #include "common/signals.hpp"
 #include "common/time.hpp"
+#include "orchestrator/run_status.hpp"
 
 namespace indisim::orchestrator {
 
@@ -51,13 +52,16 @@ struct SwapRecord {
   std::string to;
 };
 
+/// A controller hot-plugged into the run.
 struct JoinRecord {
   std::string name;
-  std::int64_t step = 0;
+  std::int64_t step = 0;   // the row at which it was ready
+  std::string block_yaml;  // the block it runs, as YAML ("" when it did not say)
+  std::string file;        // where the run records that block, relative to the run directory
 };
 
 struct RunResult {
-  std::string status = "failed";  // completed | failed
+  RunStatus status = RunStatus::failed;
   std::string reason;
   std::string run_id;
   std::string scenario;

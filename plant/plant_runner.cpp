@@ -75,24 +75,34 @@ std::optional<std::string> PlantRunner::step(std::int64_t k, std::span<const dou
   // The first grid point is the right limit at t_k: the new command is already delivered.
   sample_outputs(t, state_, out);
   next_grid = 1;
+  // When the solver gives up, wherever in the period: a crash if the truth at the last state it
+  // reached (at t_state) is non-finite or outside the envelope (the vehicle diverged), else an
+  // error (the run fails). The envelope is a bound on the truth, so the truth is judged, not the
+  // state vector.
+  Nanoseconds t_state = t;
+  const auto solver_failed = [&](const std::string& error) -> std::optional<std::string> {
+    model_->outputs(ns_to_seconds(t_state), state_, delivered_, outputs_);
+    judge(outputs_, out);
+    if (out.crashed || !state_.allFinite()) {
+      out.crashed = true;
+      if (out.crash_reason.empty()) out.crash_reason = error;
+      return std::nullopt;
+    }
+    return error;
+  };
   while (t < t_end) {
     const Nanoseconds t_switch = command_path_.next_switch(t, t_end);
     while (next_grid <= intervals_per_period_ && grid_time(next_grid) <= t_switch) {
       const Nanoseconds t_grid = grid_time(next_grid);
-      if (auto error = integrator_.advance(t_grid, t_switch, state_)) {
-        judge(state_, out);
-        if (out.crashed || !state_.allFinite()) {
-          out.crashed = true;
-          if (out.crash_reason.empty()) out.crash_reason = *error;
-          return std::nullopt;
-        }
-        return error;
-      }
+      if (auto error = integrator_.advance(t_grid, t_switch, state_)) return solver_failed(*error);
+      t_state = t_grid;
       sample_outputs(t_grid, state_, out);
       ++next_grid;
     }
     if (grid_time(next_grid - 1) != t_switch) {
-      if (auto error = integrator_.advance(t_switch, t_switch, state_)) return error;
+      if (auto error = integrator_.advance(t_switch, t_switch, state_))
+        return solver_failed(*error);
+      t_state = t_switch;
     }
     t = t_switch;
     if (t < t_end) hold(t);

@@ -32,6 +32,7 @@ function(indisim_add_test)
   endif()
 endfunction()
 
+add_subdirectory(architecture)
 add_subdirectory(common)
 add_subdirectory(vehicles)
 add_subdirectory(command_path)

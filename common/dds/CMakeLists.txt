@@ -1,4 +1,5 @@
-# DDS helpers: checked entity creation, QoS profiles, the dispatcher. The only DDS code besides the nodes.
+# DDS helpers: checked entity creation, QoS profiles, the dispatcher, the component-node lifecycle, the
+# translation of the run facts to and from their IDL samples. The only DDS code besides the nodes.
 file(READ ${INDISIM_CONFIG_DIR}/qos.xml INDISIM_QOS_XML)
 configure_file(qos_profiles.hpp.in ${CMAKE_BINARY_DIR}/generated/common/dds/qos_profiles.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${INDISIM_CONFIG_DIR}/qos.xml)
@@ -7,6 +8,7 @@ add_library(indisim_dds STATIC
   dispatcher.cpp
   node_support.cpp
   participant.cpp
+  run_messages.cpp
 )
 target_include_directories(indisim_dds PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(indisim_dds PUBLIC indisim_idl fastrtps fastcdr Threads::Threads)
+target_link_libraries(indisim_dds PUBLIC indisim_common indisim_idl fastrtps fastcdr spdlog::spdlog Threads::Threads)

@@ -27,18 +27,31 @@ std::optional<RunKey> parse_run_id(const std::string& text) {
   return RunKey{session, run};
 }
 
-StatusReporter::StatusReporter(Participant& participant, std::string component_name,
-                               std::function<void()> tick)
+StatusReporter::StatusReporter(Participant& participant, std::string component_name)
     : component_name_(std::move(component_name)),
-      writer_(participant, participant.topic<ComponentStatusPubSubType>(), "status"),
-      tick_(std::move(tick)) {
+      writer_(participant, participant.topic<ComponentStatusPubSubType>(), "status") {
   thread_ = std::thread([this] { heartbeat_loop(); });
-  if (tick_) tick_thread_ = std::thread([this] { tick_loop(); });
 }
 
 StatusReporter::~StatusReporter() {
+  stop_ticking();
   stopping_ = true;
   thread_.join();
+}
+
+void StatusReporter::start_ticking(std::function<void()> tick) {
+  stop_ticking_ = false;
+  tick_thread_ = std::thread([this, tick = std::move(tick)] {
+    using namespace std::chrono_literals;
+    while (!stop_ticking_) {
+      std::this_thread::sleep_for(50ms);
+      tick();
+    }
+  });
+}
+
+void StatusReporter::stop_ticking() {
+  stop_ticking_ = true;
   if (tick_thread_.joinable()) tick_thread_.join();
 }
 
@@ -84,12 +97,9 @@ void StatusReporter::progress(const RunKey& key, std::int64_t step, std::int64_t
   found->second.frames_foreign(counters.foreign);
 }
 
-void StatusReporter::tick_loop() {
-  using namespace std::chrono_literals;
-  while (!stopping_) {
-    std::this_thread::sleep_for(50ms);
-    tick_();
-  }
+void StatusReporter::describe(const RunKey& key, const std::string& block_yaml) {
+  std::lock_guard lock(mutex_);
+  statuses_[key].block_yaml(block_yaml);
 }
 
 void StatusReporter::heartbeat_loop() {
@@ -107,6 +117,15 @@ void StatusReporter::heartbeat_loop() {
       }
     }
     writer_.forget_acknowledged();
+  }
+}
+
+void EndedRuns::add(const RunKey& key) {
+  if (!keys_.insert(key).second) return;
+  order_.push_back(key);
+  if (order_.size() > kCapacity) {
+    keys_.erase(order_.front());
+    order_.pop_front();
   }
 }
 

@@ -1,13 +1,16 @@
-// Pieces every DDS node shares: run keys, the status/heartbeat publisher, node options.
+// Pieces every DDS node shares: run keys, the status/heartbeat publisher, node options, the memory
+// of ended runs.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -44,15 +47,16 @@ struct NodeOptions {
   int domain = 0;
   std::uint32_t session = 0;  // 0: serve runs of any session
   std::string controller_name = "controller";
-  std::int64_t join_run =
-      -1;  // >= 0: a hot-plugged controller serving only this run, from its next step
-  std::string
-      controller_yaml;  // a hot-plugged controller's own `controller:` block (else the scenario's)
-  bool exit_on_shutdown = true;
+  /// >= 0: a hot-plugged controller serving only this run, from its next step.
+  std::int64_t join_run = -1;
+  /// A hot-plugged controller's own file: a YAML document with a `controller:` block (else the
+  /// scenario's `controllers.<NAME>` block).
+  std::string controller_yaml;
   int test_step_sleep_us = 0;  // test only: sleep before each output, to prove timing never matters
 };
 
-/// Lockstep counters of one component for one run (reported in ComponentStatus and summary.json).
+/// Lockstep counters of one component for one run (reported in ComponentStatus and summary.json;
+/// component_node.hpp defines each).
 struct LockstepCounters {
   std::int64_t frames_in = 0;
   std::int64_t out_of_order = 0;
@@ -65,32 +69,48 @@ struct LockstepCounters {
 /// for long inside a step (holding its node's lock) still answers, so only a real hang goes silent.
 class StatusReporter {
  public:
-  /// `tick` runs every 50 ms on a second thread, e.g. to check readiness (may be empty); it may
-  /// block on the node's lock without delaying the heartbeat.
-  StatusReporter(Participant& participant, std::string component_name,
-                 std::function<void()> tick = {});
+  StatusReporter(Participant& participant, std::string component_name);
   ~StatusReporter();
 
   const std::string& component_name() const { return component_name_; }
+  /// Runs `tick` every 50 ms on a second thread until stop_ticking(), e.g. to check readiness; it
+  /// may block on the node's lock without delaying the heartbeat.
+  void start_ticking(std::function<void()> tick);
+  void stop_ticking();
   void update(const RunKey& key, ComponentState state, std::int64_t step, std::int64_t t_ns,
               const LockstepCounters& counters, const std::string& reason = "");
   /// Progress only (no immediate publication): the heartbeat carries it.
   void progress(const RunKey& key, std::int64_t step, std::int64_t t_ns,
                 const LockstepCounters& counters);
+  /// The block the component runs `key` from, carried by every later status of the run.
+  void describe(const RunKey& key, const std::string& block_yaml);
 
  private:
   void publish_locked(ComponentStatus& status);
   void heartbeat_loop();
-  void tick_loop();
 
   std::string component_name_;
   Writer<ComponentStatus> writer_;
   std::mutex mutex_;
   std::map<RunKey, ComponentStatus> statuses_;
-  std::function<void()> tick_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
+  std::atomic<bool> stop_ticking_{false};
   std::thread tick_thread_;
+};
+
+/// The runs a node served and ended, so that their last samples in flight count as late, not as
+/// foreign (LockstepCounters). Bounded: the oldest are forgotten beyond kCapacity runs, long after
+/// anything of theirs can still be in flight.
+class EndedRuns {
+ public:
+  static constexpr std::size_t kCapacity = 65536;
+  void add(const RunKey& key);
+  bool contains(const RunKey& key) const { return keys_.contains(key); }
+
+ private:
+  std::set<RunKey> keys_;
+  std::deque<RunKey> order_;  // oldest first
 };
 
 }  // namespace indisim::dds

@@ -1,2 +1,2 @@
 add_library(indisim_controller_node STATIC controller_node.cpp)
-target_link_libraries(indisim_controller_node PUBLIC indisim_controller indisim_scenario indisim_dds spdlog::spdlog)
+target_link_libraries(indisim_controller_node PUBLIC indisim_controller indisim_scenario indisim_dds)

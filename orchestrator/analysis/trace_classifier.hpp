@@ -1,5 +1,5 @@
-// Stable or unstable: the verdict on one co-simulation run, from its outputs (issue 5: the
-// co-simulation check of the stability maps).
+// Stable or unstable: the verdict on one co-simulation run, from its outputs (the co-simulation
+// check of the stability maps).
 //
 // Criterion. A run is unstable iff
 //  1. it crashed (summary.json "crashed": true: a non-finite truth or one outside the scenario's

@@ -10,8 +10,9 @@ target_compile_definitions(indisim_batch_core PRIVATE
 target_link_libraries(indisim_batch_core PUBLIC indisim_common SQLite::SQLite3 yaml-cpp)
 
 add_library(indisim_batch STATIC
+  batch_driver.cpp
   lane.cpp
   worker.cpp
   worker_pool.cpp
 )
-target_link_libraries(indisim_batch PUBLIC indisim_batch_core indisim_orchestrator_node)
+target_link_libraries(indisim_batch PUBLIC indisim_batch_core indisim_orchestrator)

@@ -78,7 +78,7 @@ bool Lane::accepts() const {
   return node_ && !draining_ && active_.size() < static_cast<std::size_t>(options_.runs_per_lane);
 }
 
-void Lane::submit(std::uint64_t index, std::shared_ptr<const orchestrator::Scenario> scenario,
+void Lane::submit(std::uint64_t index, std::shared_ptr<const scenario::Scenario> scenario,
                   const std::filesystem::path& trace_file) {
   char run_id[32];
   std::snprintf(run_id, sizeof run_id, "%08x-%llu", session_,
@@ -102,7 +102,7 @@ std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
   }
   for (auto& [key, result] : node_->poll()) {
     active_.erase(key.run);
-    if (result.status != "completed")
+    if (result.status != orchestrator::RunStatus::completed)
       draining_ = true;
     else if (!death)
       death_streak_ = 0;

@@ -86,7 +86,7 @@ class Lane {
   /// True when the lane can take one more run now.
   bool accepts() const;
   /// Starts run `index` (its scenario validated); `trace_file` empty: no trace.
-  void submit(std::uint64_t index, std::shared_ptr<const orchestrator::Scenario> scenario,
+  void submit(std::uint64_t index, std::shared_ptr<const scenario::Scenario> scenario,
               const std::filesystem::path& trace_file);
   /// Detects dead components, restarts the lane when due; returns the runs that ended, by index.
   std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> poll();

@@ -84,7 +84,7 @@ std::vector<GroupReport> build_report(const std::vector<StoredRun>& rows,
     }
     const std::size_t g = it->second;
     ++groups[g].runs;
-    if (row.status != "completed") {
+    if (row.status != orchestrator::RunStatus::completed) {
       ++groups[g].failed;
       continue;
     }

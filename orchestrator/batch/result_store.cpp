@@ -154,7 +154,7 @@ void ResultStore::insert(const StoredRun& run) {
                   " command) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     row.bind(1, id)
         .bind(2, static_cast<std::int64_t>(run.seed))
-        .bind(3, run.status)
+        .bind(3, std::string(orchestrator::to_string(run.status)))
         .bind(4, run.reason);
     row.bind(5, run.steps)
         .bind(6, std::int64_t{run.crashed})
@@ -198,7 +198,8 @@ std::vector<StoredRun> ResultStore::rows() const {
     StoredRun run;
     run.run_id = static_cast<std::uint64_t>(runs.integer(0));
     run.seed = static_cast<std::uint64_t>(runs.integer(1));
-    run.status = runs.text(2);
+    run.status =
+        orchestrator::run_status_named(runs.text(2)).value_or(orchestrator::RunStatus::failed);
     run.reason = runs.text(3);
     run.steps = runs.integer(4);
     run.crashed = runs.integer(5) != 0;
@@ -257,16 +258,17 @@ void write_results_csv(const std::vector<StoredRun>& rows,
     for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << csv_field(columns[i]);
     out << "\n";
     for (const auto& row : rows) {
-      std::map<std::string, std::string> cells{{"run_id", std::to_string(row.run_id)},
-                                               {"seed", std::to_string(row.seed)},
-                                               {"status", row.status},
-                                               {"reason", row.reason},
-                                               {"steps", std::to_string(row.steps)},
-                                               {"crashed", row.crashed ? "true" : "false"},
-                                               {"wall_time_s", csv_number(row.wall_time_s)},
-                                               {"startup_s", csv_number(row.startup_s)},
-                                               {"build", row.build},
-                                               {"command", row.command}};
+      std::map<std::string, std::string> cells{
+          {"run_id", std::to_string(row.run_id)},
+          {"seed", std::to_string(row.seed)},
+          {"status", std::string(orchestrator::to_string(row.status))},
+          {"reason", row.reason},
+          {"steps", std::to_string(row.steps)},
+          {"crashed", row.crashed ? "true" : "false"},
+          {"wall_time_s", csv_number(row.wall_time_s)},
+          {"startup_s", csv_number(row.startup_s)},
+          {"build", row.build},
+          {"command", row.command}};
       for (const auto& [key, value] : row.varied) cells[key] = value;
       for (const auto& [name, value] : row.metrics) cells[name] = csv_number(value);
       for (std::size_t i = 0; i < columns.size(); ++i) {

@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "orchestrator/run_status.hpp"
+
 struct sqlite3;
 
 namespace indisim::batch {
@@ -29,7 +31,7 @@ namespace indisim::batch {
 struct StoredRun {
   std::uint64_t run_id = 0;  // the run index
   std::uint64_t seed = 0;
-  std::string status;  // completed | failed
+  orchestrator::RunStatus status = orchestrator::RunStatus::failed;
   std::string reason;
   std::vector<std::pair<std::string, std::string>> varied;  // key path -> YAML value text
   std::int64_t steps = 0;

@@ -1,17 +1,13 @@
-// Subcommands of the one `indisim` executable (DESIGN.md "CLI"). Each registers itself on the app
-// and stores its exit status in `exit_code` when it ran: 0 completed, 2 bad configuration or usage,
-// 1 a run that failed, 130 interrupted by SIGINT.
+// Subcommands of the one `indisim` executable (DESIGN.md "CLI"). Each parses its options, hands
+// them to its driver, and stores the driver's exit status (exit_codes.hpp) in `exit_code`.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 
-namespace indisim::cli {
+#include "orchestrator/exit_codes.hpp"
 
-inline constexpr int kExitCompleted = 0;
-inline constexpr int kExitFailed = 1;
-inline constexpr int kExitUsage = 2;
-inline constexpr int kExitInterrupted = 130;
+namespace indisim::cli {
 
 /// Set by the SIGINT/SIGTERM handler; every long-running command polls it.
 extern std::atomic<int> interrupt_signal;

@@ -1,8 +1,10 @@
-// `indisim keys SCENARIO.yaml [--set ...]`: every key with its type, unit, range, default and current value.
+// `indisim keys SCENARIO.yaml [--set ...]`: every key with its type, unit, range, default and
+// current value.
 #include <cstdio>
 
 #include "orchestrator/cli/commands.hpp"
-#include "orchestrator/scenario.hpp"
+#include "orchestrator/component_builders.hpp"
+#include "scenario/composition.hpp"
 
 namespace indisim::cli {
 
@@ -20,9 +22,10 @@ void register_keys_command(CLI::App& app, int& exit_code) {
     config::LoadContext context;
     context.catalog = &catalog;
     const YAML::Node root =
-        orchestrator::resolve_scenario_file(options->scenario_file, options->sets, context);
+        scenario::resolve_scenario_file(options->scenario_file, options->sets, context);
     orchestrator::load_scenario(root, context);
-    std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", "key", "type", "unit", "range", "default", "value");
+    std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", "key", "type", "unit", "range", "default",
+                "value");
     for (const auto& key : catalog) {
       std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", key.path.c_str(), key.type.c_str(),
                   key.unit.c_str(), key.range.c_str(), key.default_value.c_str(),

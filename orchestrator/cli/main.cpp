@@ -4,13 +4,13 @@
 #include <iostream>
 
 #include "common/config.hpp"
-#include "orchestrator/analysis/analyze_command.hpp"
+#include "orchestrator/cli/analyze_command.hpp"
 #include "orchestrator/cli/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"indisim: distributed co-simulation for INDI flight-control research"};
   app.require_subcommand(1);
-  int exit_code = indisim::cli::kExitCompleted;
+  int exit_code = indisim::kExitCompleted;
   indisim::cli::register_node_command(app, exit_code);  // before run: run adds `node orchestrator`
   indisim::cli::register_run_command(app, exit_code);
   indisim::cli::register_keys_command(app, exit_code);
@@ -22,13 +22,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);
-    return code == 0 ? 0 : indisim::cli::kExitUsage;
+    return code == 0 ? 0 : indisim::kExitUsage;
   } catch (const indisim::config::ConfigError& error) {
     std::cerr << "indisim: configuration error: " << error.what() << "\n";
-    return indisim::cli::kExitUsage;
+    return indisim::kExitUsage;
   } catch (const std::exception& error) {
     std::cerr << "indisim: " << error.what() << "\n";
-    return indisim::cli::kExitFailed;
+    return indisim::kExitFailed;
   }
   return exit_code;
 }

@@ -1,38 +1,29 @@
 // `indisim node plant|sensors|controller ...`: one component alone (multi-host deployments, the
 // children of `indisim run --mode processes`, hot-plugged controllers); `indisim node worker`: a
 // host offering batch lanes.
-#include <spdlog/spdlog.h>
-
-#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <thread>
 
+#include "common/component_names.hpp"
 #include "common/dds/participant.hpp"
 #include "controller/node/controller_node.hpp"
 #include "orchestrator/batch/worker.hpp"
 #include "orchestrator/cli/commands.hpp"
+#include "orchestrator/node_driver.hpp"
 #include "plant/node/plant_node.hpp"
 #include "sensors/node/sensors_node.hpp"
 
 namespace indisim::cli {
 namespace {
 
-template <class Node>
-int serve(const std::string& participant_name, const dds::NodeOptions& options) {
+int serve(dds::NodeFactory* make_node, const std::string& name, const dds::NodeOptions& options,
+          double join_timeout_s = 10, const std::string& join = "") {
   install_interrupt_handlers();
-  dds::Dispatcher dispatcher(dds::Dispatcher::Mode::inline_in_listener);
-  dds::Participant participant({options.domain, options.session, participant_name});
-  Node node(participant, dispatcher, options);
-  spdlog::info("{} serving domain {} session {:08x}", participant_name, options.domain,
-               options.session);
-  while (!node.shutdown_requested() && interrupt_signal == 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  spdlog::info("{} stopping", participant_name);
-  return interrupt_signal == SIGINT ? kExitInterrupted : kExitCompleted;
+  return orchestrator::serve_node({make_node, name, options, join_timeout_s, join},
+                                  interrupt_signal);
 }
 
 // Checks a discovery option's value with `parse`, then makes it the process's discovery (the other
@@ -94,16 +85,18 @@ void register_node_command(CLI::App& app, int& exit_code) {
   CLI::App* plant = node->add_subcommand("plant", "the plant (vehicle dynamics, command path)");
   add_common(plant);
   plant->callback(
-      [options, &exit_code] { exit_code = serve<plant::PlantNode>("plant", *options); });
+      [options, &exit_code] { exit_code = serve(plant::make_plant_node, "plant", *options); });
   CLI::App* sensors = node->add_subcommand("sensors", "the sensor and data-bus emulator");
   add_common(sensors);
-  sensors->callback(
-      [options, &exit_code] { exit_code = serve<sensors::SensorsNode>("sensors", *options); });
+  sensors->callback([options, &exit_code] {
+    exit_code = serve(sensors::make_sensors_node, "sensors", *options);
+  });
   CLI::App* controller = node->add_subcommand("controller", "a controller");
   add_common(controller);
   controller->add_option("--name", options->controller_name,
                          "controller: the `controller` block, or NAME for `controllers.NAME`");
   auto join = std::make_shared<std::string>();
+  auto join_timeout_s = std::make_shared<double>(10);
   auto controller_file = std::make_shared<std::string>();
   controller
       ->add_option("--controller-file", *controller_file,
@@ -112,7 +105,11 @@ void register_node_command(CLI::App& app, int& exit_code) {
   controller->add_option(
       "--join", *join,
       "RUN: hot-plug into a running run (the id `indisim run` prints) as a standby");
-  controller->callback([options, join, controller_file, &exit_code] {
+  controller
+      ->add_option("--timeout", *join_timeout_s,
+                   "with --join: seconds to wait for the run to answer (default 10; then exit 2)")
+      ->check(CLI::PositiveNumber);
+  controller->callback([options, join, join_timeout_s, controller_file, &exit_code] {
     if (!controller_file->empty()) {
       std::ifstream in(*controller_file);
       options->controller_yaml.assign(std::istreambuf_iterator<char>(in),
@@ -130,7 +127,8 @@ void register_node_command(CLI::App& app, int& exit_code) {
       }
     }
     exit_code =
-        serve<controller::ControllerNode>("controller:" + options->controller_name, *options);
+        serve(controller::make_controller_node, controller_component(options->controller_name),
+              *options, *join_timeout_s, *join);
   });
 
   auto worker_options = std::make_shared<batch::WorkerOptions>();

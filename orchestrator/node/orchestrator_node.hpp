@@ -1,31 +1,35 @@
 // The orchestrator's DDS node: configures runs, grants steps ahead (HLA-style lookahead, off the
-// critical path), assembles trace rows from the truth, measurement and command frames it overhears,
-// scores them, and ends runs: completed, crashed (still completed) or failed with a reason.
+// critical path), arbitrates swaps, and ends runs: completed, crashed (still completed) or failed
+// with a reason. Rows are assembled and scored by a RowAssembler, timeouts watched by a
+// RunWatchdog, per run.
 //
-// Inputs:  truth_frames, measurement_frames, actuator_commands (active controller only),
-// component_status. Outputs: run_control (configure, end, shutdown), step_grant, run_summary;
-//          the result carries the diagnostic outputs of the controller in charge at the last row.
+// Inputs:  truth_frames, measurement_frames, actuator_commands (the controller in charge only),
+//          component_status, swap_request.
+// Outputs: run_control (configure with the run facts, end, shutdown), step_grant (with the
+//          controller schedule), run_summary, swap_decision; the result carries the diagnostic
+//          outputs of the controller in charge at the last row.
 // Rates:   grants at most `kLookahead` steps beyond the last row written; with `pace` > 0 also no
-// further
-//          than wall time allows (pace x real time). Neither changes any number.
-// Failure detection (wall clock): a component FAILED; no new row for timeouts.step_s; a component's
-//          heartbeat silent for timeouts.heartbeat_s; not ready within timeouts.ready_s; or an
-//          external cause (a child process died).
+//          further than wall time allows (pace x real time). Neither changes any number.
+// Failure detection (wall clock, RunWatchdog): a component FAILED; no new row for timeouts.step_s;
+//          a component's heartbeat silent for timeouts.heartbeat_s; not ready within
+//          timeouts.ready_s; or an external cause (a child process died).
 // Swaps:   the controller schedule (scenario `swaps`, then accepted swap_requests) travels in every
-//          step_grant. A request for time T is accepted only when its step s = ceil(T / period) can
-//          still be honoured exactly: s >= granted - 1, so the plant cannot have consumed command s
-//          yet. Standby controllers (`controllers.<NAME>`, and controllers that join mid-run)
-//          shadow from their first step; one that is not ready when the run starts is left out and
-//          the summary says so. The active controller dying fails the run (no automatic handover).
+//          step_grant. A request for time T is accepted only when its step s = ceil(T / period)
+//          can still be honoured exactly: s >= granted, so no truth frame of step s, and hence no
+//          command of it, exists yet anywhere. Standby controllers (`controllers.<NAME>`, and
+//          controllers that join mid-run) shadow from their first step; one that is not ready
+//          when the run starts is left out and the summary says so. The active controller dying
+//          fails the run (no automatic handover).
+// Lockstep counters of the orchestrator itself (summary.json "lockstep"): frames_in = rows
+//          written; out_of_order = frames of a run that did not fit a row; foreign = frame
+//          entries of another session, or of a run it never ran, that reached it while the run
+//          went on (those of a run that already ended are late, not foreign).
 #pragma once
 
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -40,13 +44,13 @@
 #include "idl/SwapRequestPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
 #include "orchestrator/run_result.hpp"
-#include "orchestrator/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace indisim::orchestrator {
 
 struct RunSpec {
   dds::RunKey key;
-  std::shared_ptr<const Scenario> scenario;
+  std::shared_ptr<const scenario::Scenario> scenario;
   std::filesystem::path trace_file;  // empty: no trace
   double pace = 0;                   // 0: as fast as possible
   std::string run_id;
@@ -78,19 +82,24 @@ class OrchestratorNode {
 
  private:
   struct ActiveRun;
+  /// The run a frame entry of `session` is for, when it is running here; counts what is foreign.
+  ActiveRun* running(std::uint32_t session, std::uint32_t run);
   void on_truths(const TruthFrames& frames);
   void on_measurements(const MeasurementFrames& frames);
   void on_commands(const ActuatorCommands& commands);
-  /// The run a frame of `session` is for, when it is running here.
-  ActiveRun* running(std::uint32_t session, std::uint32_t run);
   void on_status(const ComponentStatus& status);
+  void on_standby_status(ActiveRun& run, const ComponentStatus& status);
   void on_swap_request(const SwapRequest& request);
+  /// Accepts (empty) or refuses (the reason) a swap to `name` at `step`.
+  std::string refusal(const ActiveRun& run, const std::string& name, std::int64_t step) const;
   void try_start(ActiveRun& run, bool without_missing_standbys);
   void complete_rows(ActiveRun& run);
   void grant(ActiveRun& run);
-  void finish(ActiveRun& run, const std::string& status, const std::string& reason);
+  void finish(ActiveRun& run, RunStatus status, const std::string& reason);
   void fail_from_outside(const dds::RunKey& key, const std::string& reason, bool abandoned);
   void end_run(ActiveRun& run);
+  /// Publishes the summary of an ended run and hands its result out.
+  RunResult conclude(ActiveRun& run);
 
   dds::Writer<RunControl> control_writer_;
   dds::Writer<StepGrant> grant_writer_;
@@ -98,6 +107,8 @@ class OrchestratorNode {
   dds::Writer<SwapDecision> decision_writer_;
   mutable std::mutex mutex_;
   std::map<dds::RunKey, std::unique_ptr<ActiveRun>> runs_;
+  dds::EndedRuns ended_;
+  std::int64_t foreign_ = 0;  // foreign frame entries since the node started
   std::unique_ptr<dds::Reader<TruthFrames>> truth_reader_;
   std::unique_ptr<dds::Reader<MeasurementFrames>> measurement_reader_;
   std::unique_ptr<dds::Reader<ActuatorCommands>> command_reader_;

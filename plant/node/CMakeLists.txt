@@ -1,2 +1,2 @@
 add_library(indisim_plant_node STATIC plant_node.cpp)
-target_link_libraries(indisim_plant_node PUBLIC indisim_plant indisim_scenario indisim_dds spdlog::spdlog)
+target_link_libraries(indisim_plant_node PUBLIC indisim_plant indisim_dds)

@@ -1,2 +1,2 @@
 add_library(indisim_sensors_node STATIC sensors_node.cpp)
-target_link_libraries(indisim_sensors_node PUBLIC indisim_sensors indisim_scenario indisim_dds spdlog::spdlog)
+target_link_libraries(indisim_sensors_node PUBLIC indisim_sensors indisim_dds)

@@ -5,7 +5,7 @@ indisim_add_test(NAME analysis_test LABEL unit
     delay_margin_test.cpp
     sampled_loop_test.cpp
     stability_map_test.cpp
-  LIBS indisim_analysis)
+  LIBS indisim_analyze_command)
 indisim_add_test(NAME trace_classifier_test LABEL unit
   SOURCES trace_classifier_test.cpp
   LIBS indisim_analysis)

@@ -1,5 +1,5 @@
 // `indisim analyze ...`: parsing, outputs, and exit code 2 for bad arguments.
-#include "orchestrator/analysis/analyze_command.hpp"
+#include "orchestrator/cli/analyze_command.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-# End-to-end tests of the foundation (issues 2 and 3): they start the built indisim executable, so they
-# run one at a time (SERIAL) under the label integration.
+# End-to-end tests of runs, failures, configuration errors and lockstep: they start the built indisim
+# executable, so they run one at a time (SERIAL) under the label integration.
 indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
   SOURCES
     bad_config_test.cpp
@@ -9,3 +9,7 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     failure_test.cpp
     lockstep_test.cpp
   LIBS Eigen3::Eigen)
+# A test program with its own participant writing into a run's partition (isolation counters).
+indisim_add_test(NAME foreign_sample_test LABEL integration SERIAL TIMEOUT 180
+  SOURCES foreign_sample_test.cpp
+  LIBS indisim_dds)

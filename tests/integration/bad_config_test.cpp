@@ -1,5 +1,4 @@
-// Bad configuration (issue 2 "Failures and bad input", issue 3 "Bad input", DESIGN.md
-// "Configuration"): each kind of error is rejected with exit 2 before anything starts (no summary,
+// Bad configuration (DESIGN.md "Configuration"): each kind of error is rejected with exit 2 before anything starts (no summary,
 // no trace, no component process), with a message naming the key path; a scenario key the selected
 // controller type does not use is only a warning. Also `indisim keys` lists every key with its
 // current value.

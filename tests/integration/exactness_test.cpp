@@ -1,4 +1,4 @@
-// Exactness (issue 2): the seed 000 linear plant x' = F x + G u with actuator u' = K_u (u_c − u)
+// Exactness: the seed 000 linear plant x' = F x + G u with actuator u' = K_u (u_c − u)
 // (or an ideal actuator u = u_c) under a command held on [t_k, t_k+1) has a closed-form solution:
 // the augmented state z = [x; u; u_c] (ideal: [x; u_c]) obeys z' = A z, so z(t_k+1) = exp(A T)
 // z(t_k). Row k's u_cmd is the command held on [t_k, t_k+1) (DESIGN.md "trace.csv"). Two checks,

@@ -1,4 +1,4 @@
-// Failure semantics (issue 2 "Failures and bad input", DESIGN.md "CLI" and "Isolation"): when a
+// Failure semantics (DESIGN.md "CLI" and "Isolation"): when a
 // component dies mid-run or never becomes ready, `indisim run` ends within 5 s (wall clock: that
 // bound is the contract) with exit 1, status failed and a reason naming the component; SIGINT gives
 // exit 130 after a clean shutdown. In every case no component process of the run is left and no new
@@ -12,7 +12,7 @@ namespace indisim::test {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kEndBound_s = 5.0;  // DESIGN.md / issue 2: the run ends within 5 s
+constexpr double kEndBound_s = 5.0;  // s: a run ends this soon after a component died or hung
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();

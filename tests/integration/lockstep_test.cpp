@@ -1,4 +1,4 @@
-// Lockstep integrity and crash semantics (issue 2, DESIGN.md "summary.json"): every component sees
+// Lockstep integrity and crash semantics (DESIGN.md "summary.json"): every component sees
 // each step exactly once, in order, from its own run (the counters each component reports in
 // summary.json "lockstep"), in both modes and with two invocations running at once; an unstable
 // design ends early with crashed true, status completed and exit 0, its last trace row at the crash

@@ -1,4 +1,4 @@
-# Batch integration tests (issue 4): they start the built indisim executable, so they run one at a time.
+# Batch integration tests: they start the built indisim executable, so they run one at a time.
 indisim_add_test(NAME batch_integration_test LABEL integration SERIAL TIMEOUT 600
   SOURCES batch_test.cpp
   LIBS indisim_batch_core)

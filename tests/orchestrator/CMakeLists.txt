@@ -6,4 +6,7 @@ indisim_add_test(NAME batch_unit_test LABEL unit
 
 indisim_add_test(NAME trace_writer_test LABEL unit
   SOURCES trace_writer_test.cpp
-  LIBS indisim_scenario)
+  LIBS indisim_orchestrator)
+indisim_add_test(NAME orchestrator_node_test LABEL unit
+  SOURCES orchestrator_node_test.cpp
+  LIBS indisim_orchestrator)

@@ -29,7 +29,7 @@ StoredRun make_run(std::uint64_t index, double total) {
   StoredRun run;
   run.run_id = index;
   run.seed = 1000 + index;
-  run.status = "completed";
+  run.status = orchestrator::RunStatus::completed;
   run.varied = {{"controller.K_x", std::to_string(index % 2)}, {"plant.G", "1.5"}};
   run.steps = 1000;
   run.metrics = {{"rms.total", total}, {"rms.x", total}, {"max_abs.x", 1.25}, {"max_abs.u", NAN}};
@@ -120,7 +120,7 @@ TEST(Report, StatisticsUseSampleStdAndInterpolatedPercentiles) {
 TEST(Report, GroupsBySweepPointAndLeavesFailedRunsOut) {
   std::vector<StoredRun> rows{make_run(0, 1.0), make_run(1, 2.0), make_run(2, 3.0),
                               make_run(3, 9.0)};
-  rows[3].status = "failed";
+  rows[3].status = orchestrator::RunStatus::failed;
   const auto groups = build_report(rows, {"controller.K_x"});
   ASSERT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups[0].sweep[0].second, "0");

@@ -12,8 +12,14 @@
 #include <vector>
 
 #include "common/config.hpp"
-#include "orchestrator/scenario.hpp"
+#include "common/dds/run_messages.hpp"
+#include "idl/ActuatorCommandsPubSubTypes.h"
+#include "idl/ComponentStatusPubSubTypes.h"
+#include "idl/StepGrantPubSubTypes.h"
+#include "idl/TruthFramesPubSubTypes.h"
+#include "orchestrator/component_builders.hpp"
 #include "plant/node/plant_node.hpp"
+#include "scenario/composition.hpp"
 
 namespace indisim::plant {
 namespace {
@@ -70,7 +76,7 @@ class PlantNodeWave : public ::testing::Test {
       : session_(dds::draw_session_id()),
         participant_({0, session_, "plant_node_test", true}),
         dispatcher_(dds::Dispatcher::Mode::dedicated_thread),
-        plant_(participant_, dispatcher_, options_for(session_)),
+        plant_(make_plant_node(participant_, dispatcher_, options_for(session_))),
         control_(participant_, participant_.topic<RunControlPubSubType>(), "control"),
         grants_(participant_, participant_.topic<StepGrantPubSubType>(), "step"),
         commands_(participant_, participant_.topic<ActuatorCommandsPubSubType>(), "step"),
@@ -79,9 +85,9 @@ class PlantNodeWave : public ::testing::Test {
         statuses_(participant_, participant_.topic<ComponentStatusPubSubType>(), "status",
                   dispatcher_, [this](const ComponentStatus& sample) { status_log_.add(sample); }) {
     config::LoadContext context;
-    const auto root = orchestrator::resolve_scenario_file(
+    const auto root = scenario::resolve_scenario_file(
         std::string(INDISIM_CONFIG_DIR) + "/scenarios/linear_siso.yaml", {}, context);
-    scenario_text_ = orchestrator::emit_yaml(root);
+    facts_ = orchestrator::load_scenario(root, context).facts;
     for (int i = 0; i < 500 && (grants_.matched_readers() < 1 || commands_.matched_readers() < 1 ||
                                 truth_.matched_writers() < 1 || control_.matched_readers() < 1);
          ++i) {
@@ -90,12 +96,8 @@ class PlantNodeWave : public ::testing::Test {
   }
 
   void control(std::uint32_t run, RunCommand command) {
-    RunControl sample;
-    sample.session(session_);
-    sample.run(run);
+    RunControl sample = dds::configure_sample(dds::RunKey{session_, run}, facts_);
     sample.command(command);
-    sample.seed(1);
-    sample.scenario_yaml(scenario_text_);
     control_.write(sample);
   }
   void grant(std::uint32_t run, std::int64_t step) {
@@ -122,7 +124,7 @@ class PlantNodeWave : public ::testing::Test {
   std::uint32_t session_;
   dds::Participant participant_;
   dds::Dispatcher dispatcher_;
-  PlantNode plant_;
+  std::unique_ptr<dds::Node> plant_;
   dds::Writer<RunControl> control_;
   dds::Writer<StepGrant> grants_;
   dds::Writer<ActuatorCommands> commands_;
@@ -130,7 +132,7 @@ class PlantNodeWave : public ::testing::Test {
   dds::Reader<TruthFrames> truth_;
   SampleLog<ComponentStatus> status_log_;
   dds::Reader<ComponentStatus> statuses_;
-  std::string scenario_text_;
+  RunFacts facts_;
 };
 
 using Steps = std::vector<std::pair<std::uint32_t, std::int64_t>>;

@@ -4,4 +4,4 @@ indisim_add_test(NAME bebop2_reference_test LABEL reference TIMEOUT 600
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/bebop2_reference_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/bebop2_closed_loop_test.cpp
-  LIBS indisim_scenario)
+  LIBS indisim_orchestrator)

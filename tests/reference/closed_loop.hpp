@@ -15,10 +15,11 @@
 #include <vector>
 
 #include "controller/controller_factory.hpp"
-#include "orchestrator/reference.hpp"
-#include "orchestrator/scenario.hpp"
+#include "orchestrator/component_builders.hpp"
 #include "plant/plant_factory.hpp"
 #include "plant/plant_runner.hpp"
+#include "scenario/composition.hpp"
+#include "scenario/reference.hpp"
 #include "sensors/sensor_emulator.hpp"
 #include "sensors/truth_history.hpp"
 
@@ -73,12 +74,13 @@ struct ClosedLoopRun {
 inline ClosedLoopRun run_closed_loop(const std::string& scenario_name,
                                      const std::vector<std::string>& overrides = {}) {
   config::LoadContext load_context;
-  const YAML::Node root_node = orchestrator::resolve_scenario_file(
+  const YAML::Node root_node = scenario::resolve_scenario_file(
       std::string(INDISIM_CONFIG_DIR) + "/scenarios/" + scenario_name + ".yaml", overrides,
       load_context);
-  const orchestrator::Scenario s = orchestrator::load_scenario(root_node, load_context);
+  const scenario::Scenario scenario = orchestrator::load_scenario(root_node, load_context);
+  const RunFacts& s = scenario.facts;
   config::LoadContext context;
-  const config::ParamReader root(s.root, "", context);
+  const config::ParamReader root(scenario.root, "", context);
 
   plant::PlantSetup setup = plant::build_plant(root.child("plant"), s.seed);
   const auto sensor_params =
@@ -87,14 +89,13 @@ inline ClosedLoopRun run_closed_loop(const std::string& scenario_name,
                             sensor_params.command, s.period, setup.output_step);
   sensors::SensorEmulator emulator(sensor_params, s.truth, s.seed);
   sensors::TruthHistory history(s.truth.size(), emulator.history_needed(s.period));
-  const orchestrator::ReferenceGenerator reference(root.child("reference"), s.truth,
-                                                   s.initial_truth);
+  const scenario::ReferenceGenerator reference(root.child("reference"), s.truth, s.initial_truth);
 
-  const YAML::Node plant_node = s.root["plant"];
+  const YAML::Node plant_node = scenario.root["plant"];
   const controller::ControllerContext controller_context{s.truth, s.references, s.actuators,
                                                          s.period, &plant_node};
   std::map<std::string, std::unique_ptr<controller::Controller>> controllers;
-  controllers["controller"] =
+  controllers[std::string(kMainController)] =
       controller::build_controller(root.child("controller"), s.plant_model, controller_context);
   for (const auto& name : s.standby_controllers) {
     controllers[name] = controller::build_controller(root.child("controllers").child(name),
@@ -105,7 +106,7 @@ inline ClosedLoopRun run_closed_loop(const std::string& scenario_name,
   out.truth = s.truth;
   out.actuators = s.actuators;
   out.references = s.references;
-  for (const auto& output : controllers["controller"]->diagnostic_outputs()) {
+  for (const auto& output : controllers.at(std::string(kMainController))->diagnostic_outputs()) {
     out.diagnostic_keys.push_back(output.key());
   }
   plant::TruthSegment segment;
@@ -117,12 +118,8 @@ inline ClosedLoopRun run_closed_loop(const std::string& scenario_name,
   std::vector<std::uint8_t> stale(s.truth.size());
   std::vector<Nanoseconds> sample_times(s.truth.size());
   std::map<std::string, std::vector<double>> commands;
-  std::string active = "controller";
-  std::size_t next_swap = 0;
   for (std::int64_t k = 0; k < s.steps; ++k) {
-    while (next_swap < s.swaps.size() && s.swaps[next_swap].step <= k) {
-      active = s.swaps[next_swap++].to;
-    }
+    const std::string& active = s.swaps.active_at(k);
     const Nanoseconds t = k * s.period;
     emulator.measure(t, history, measured, stale, sample_times);
     reference.evaluate(t, references);

@@ -1,12 +1,15 @@
-// Live controller swap and hot-plug (issue 7) on the seed 002 missile: INDI and the incremental PI
+// Live controller swap and hot-plug on the seed 002 missile: INDI and the incremental PI
 // of seed 002 eqs. (43)-(44) are the same controller, so any sequence of swaps between them must
 // leave the pitch-rate trace unchanged; a swap to a differently tuned controller must change it
 // only from the swap step on.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,6 +71,91 @@ std::vector<double> column(const fs::path& trace, const std::string& name) {
     values.push_back(std::stod(cell));
   }
   return values;
+}
+
+// `indisim ARGUMENTS` with stdout and stderr captured; returns the exit code and the output.
+std::pair<int, std::string> run_indisim_output(const std::string& arguments) {
+  FILE* pipe = popen((kBinary + " " + arguments + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, ""};
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// A run started in the background whose first line (the run id) was read; the rest of its output
+// is read by finish().
+struct BackgroundRun {
+  FILE* pipe = nullptr;
+  std::string run_id;
+
+  explicit BackgroundRun(const std::string& arguments) {
+    pipe = popen((kBinary + " " + arguments + " 2>&1").c_str(), "r");
+    char line[512];
+    if (pipe == nullptr || std::fgets(line, sizeof line, pipe) == nullptr) return;
+    const std::string first(line);
+    if (first.rfind("run ", 0) == 0) run_id = first.substr(4, first.find(' ', 4) - 4);
+  }
+  /// Waits for the exit; returns the exit code and the rest of the output.
+  std::pair<int, std::string> finish() {
+    std::string rest;
+    char line[512];
+    while (std::fgets(line, sizeof line, pipe) != nullptr) rest += line;
+    const int status = pclose(pipe);
+    pipe = nullptr;
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, rest};
+  }
+  ~BackgroundRun() {
+    if (pipe != nullptr) finish();
+  }
+};
+
+// `indisim swap RUN NAME --at T`, asked again while the run answers that NAME is not ready yet
+// (the run is still starting); returns the last answer.
+std::pair<int, std::string> swap_once_ready(const std::string& run_id, const std::string& name,
+                                            double at_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  std::pair<int, std::string> answer;
+  do {
+    std::ostringstream arguments;
+    arguments << "swap " << run_id << " " << name << " --at " << at_s;
+    answer = run_indisim_output(arguments.str());
+    if (answer.second.find("no ready controller") == std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  } while (std::chrono::steady_clock::now() < deadline);
+  return answer;
+}
+
+// A child `indisim ARGUMENTS...` with stdout and stderr in `log`.
+pid_t spawn_indisim(const std::vector<std::string>& arguments, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    std::vector<std::string> storage{"indisim"};
+    storage.insert(storage.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& argument : storage) argv.push_back(argument.data());
+    argv.push_back(nullptr);
+    execv(kBinary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to `timeout_s` for the child to exit: its exit code, or -1 (then it is killed).
+int wait_exit(pid_t pid, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  return -1;
 }
 
 double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
@@ -198,12 +286,16 @@ TEST(HotPlug, JoinedControllerTakesOverAtTheRequestedStep) {
   std::string rest;
   while (std::fgets(line, sizeof line, run) != nullptr) rest += line;
   EXPECT_EQ(WEXITSTATUS(pclose(run)), 0) << rest;
-  kill(joiner, SIGTERM);
-  waitpid(joiner, nullptr, 0);
+  // The joined controller leaves with its run.
+  EXPECT_EQ(wait_exit(joiner, 5), 0);
   const std::string summary = read_file(out / "summary.json");
   EXPECT_NE(summary.find("{ \"t\": 7, \"step\": 700, \"to\": \"dev\" }"), std::string::npos)
       << summary;
   EXPECT_NE(summary.find("\"joins\": [ { \"name\": \"dev\""), std::string::npos) << summary;
+  // The run records the joined block, so that it can be repeated.
+  EXPECT_NE(summary.find("\"file\": \"joins/dev.yaml\""), std::string::npos) << summary;
+  const std::string joined = read_file(out / "joins" / "dev.yaml");
+  EXPECT_NE(joined.find("k_P: 20"), std::string::npos) << joined;
   const fs::path plain = fresh_dir("hotplug_plain");
   ASSERT_EQ(run_indisim("run " + kScenario + " --mode inprocess --out " + plain.string()), 0);
   const auto a = lines_of(plain / "trace.csv");
@@ -211,4 +303,108 @@ TEST(HotPlug, JoinedControllerTakesOverAtTheRequestedStep) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t l = 0; l <= 700; ++l) ASSERT_EQ(a[l], b[l]) << "line " << l;
   EXPECT_NE(a[701], b[701]);
+}
+
+// The linear demo with three differently tuned standbys a, b, c (K_x = 3, 12 and 5 against the
+// main controller's 7) and the given `swaps:` list, 2.1 s long (210 steps of 10 ms).
+fs::path linear_with_standbys(const fs::path& dir, const std::string& swaps) {
+  const fs::path file = dir / "scenario.yaml";
+  std::ofstream(file) << "include: [" << INDISIM_CONFIG_DIR << "/scenarios/linear_siso.yaml]\n"
+                      << "duration_s: 2.1\n"
+                      << "controllers:\n"
+                      << "  a: {type: indi, K_x: 3}\n"
+                      << "  b: {type: indi, K_x: 12}\n"
+                      << "  c: {type: indi, K_x: 5}\n"
+                      << "swaps: " << swaps << "\n";
+  return file;
+}
+
+class ShorterSchedule : public ::testing::TestWithParam<std::string> {};
+
+// The scenario hands control to a at step 100 and to b at step 200; a request while the run goes on
+// hands it to c at step 50, which replaces both (a swap drops every swap scheduled at or after its
+// step). The plant must then fly c from step 50 on, as the orchestrator records it: the trace is
+// byte-identical to that of a run that schedules only 50 -> c, whose plant integrates c's commands
+// from step 50 (so the trace's commands are those the plant applied), and summary.json lists that
+// one swap.
+TEST_P(ShorterSchedule, RequestBeforeEveryScheduledSwapReplacesThemInThePlantToo) {
+  const std::string mode = GetParam();
+  const fs::path reference = fresh_dir(mode + "_shorter_reference");
+  const fs::path scheduled = fresh_dir(mode + "_shorter_scheduled");
+  const fs::path reference_file = linear_with_standbys(reference, "[{t_s: 0.5, to: c}]");
+  ASSERT_EQ(run_indisim("run " + reference_file.string() + " --mode inprocess --out " +
+                        (reference / "out").string()),
+            0);
+  const fs::path scheduled_file =
+      linear_with_standbys(scheduled, "[{t_s: 1, to: a}, {t_s: 2, to: b}]");
+  // --pace 0.2: step 50 comes 2.5 s of wall time after the first step. The request goes out once
+  // the run has started, so that the plant holds the longer schedule of the first grants.
+  BackgroundRun run("run " + scheduled_file.string() + " --mode " + mode + " --pace 0.2 --out " +
+                    (scheduled / "out").string());
+  ASSERT_FALSE(run.run_id.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto answer = swap_once_ready(run.run_id, "c", 0.5);
+  EXPECT_EQ(answer.first, 0) << answer.second;
+  const auto [exit_code, output] = run.finish();
+  ASSERT_EQ(exit_code, 0) << output;
+  const std::string summary = read_file(scheduled / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"swaps\": [ { \"t\": 0.5, \"step\": 50, \"to\": \"c\" } ]"),
+            std::string::npos)
+      << summary;
+  const auto expected = lines_of(reference / "out" / "trace.csv");
+  const auto got = lines_of(scheduled / "out" / "trace.csv");
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t line = 0; line < got.size(); ++line)
+    ASSERT_EQ(got[line], expected[line]) << "line " << line;
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, ShorterSchedule, ::testing::Values("inprocess", "processes"));
+
+// Joins a controller with the file `controller_yaml` to a missile run and expects the join to be
+// refused: the joining process exits 2 with `message` in its output, and the run completes
+// without it.
+void expect_join_refused(const std::string& name, const std::string& controller_yaml,
+                         const std::string& message) {
+  const fs::path out = fresh_dir(name);
+  const fs::path controller_file = out / "dev_controller.yaml";
+  std::ofstream(controller_file) << controller_yaml;
+  // 6 s of wall time: the joiner has that long to find the run.
+  BackgroundRun run("run " + kScenario + " --mode processes --set duration_s=6 --pace 1 --out " +
+                    (out / "run").string());
+  ASSERT_FALSE(run.run_id.empty());
+  const pid_t joiner = spawn_indisim({"node", "controller", "--join", run.run_id, "--name", "dev",
+                                      "--controller-file", controller_file.string()},
+                                     out / "joiner.log");
+  EXPECT_EQ(wait_exit(joiner, 20), 2);
+  const std::string log = read_file(out / "joiner.log");
+  EXPECT_NE(log.find(message), std::string::npos) << log;
+  const auto [exit_code, output] = run.finish();
+  EXPECT_EQ(exit_code, 0) << output;
+  EXPECT_NE(read_file(out / "run" / "summary.json").find("\"joins\": []"), std::string::npos);
+}
+
+// A controller file with a misspelt key (kP for k_P) is refused when the controller joins, naming
+// the key, instead of flying the default gain.
+TEST(HotPlug, JoinWithAnUnknownKeyIsRefusedNamingTheKey) {
+  expect_join_refused("hotplug_unknown_key", "controller:\n  type: indi_rate\n  kP: 5\n",
+                      "controller.kP");
+}
+
+// A controller whose type belongs to another vehicle (the Citation's pid joining the missile) is a
+// configuration error too, naming controller.type.
+TEST(HotPlug, JoinWithATypeOfAnotherVehicleIsRefused) {
+  expect_join_refused("hotplug_wrong_type", "controller:\n  type: pid\n", "controller.type");
+}
+
+// A join to a run that does not exist gives up after --timeout with exit 2, naming the run.
+TEST(HotPlug, JoinToARunThatDoesNotExistFailsAfterTheTimeout) {
+  const fs::path out = fresh_dir("hotplug_no_run");
+  const auto started = std::chrono::steady_clock::now();
+  const pid_t joiner = spawn_indisim(
+      {"node", "controller", "--join", "0badcafe-0", "--name", "dev", "--timeout", "1"},
+      out / "joiner.log");
+  EXPECT_EQ(wait_exit(joiner, 10), 2);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 6);
+  const std::string log = read_file(out / "joiner.log");
+  EXPECT_NE(log.find("0badcafe-0"), std::string::npos) << log;
 }

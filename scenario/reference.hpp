@@ -1,26 +1,23 @@
-// Reference signals: pure functions of the scenario text and time (DESIGN.md "Configuration"). The
-// controller node evaluates them itself and the orchestrator evaluates the same code for scoring,
-// so neither waits on the other.
+// Reference signals: pure functions of the scenario's `reference` block and time (DESIGN.md
+// "Configuration"). The controller node evaluates them itself and the orchestrator evaluates the
+// same code for scoring, so neither waits on the other.
 //
 // Block `reference`, in one of two forms:
-//   single signal:  reference: { signal: x, type: step, t_step_s: 0, value: 1 }   (signal defaults
-//   to the
-//                   model's first truth signal)
-//   several:        reference: { phi: { type: multistep_3211, ... }, theta: {...}, beta: { type:
-//   constant } }
+//   single signal: reference: { signal: x, type: step, t_step_s: 0, value: 1 }
+//                  (signal defaults to the model's first truth signal)
+//   several:       reference: { phi: { type: multistep_3211, ... }, theta: {...},
+//                               beta: { type: constant } }
 // Shapes (`type`), all values in the signal's unit, times in s:
 //   constant        value (default 0)
-//   step            initial (0), value (1), t_step_s (0): initial before t_step, value from t_step
-//   on doublet         t_start_s, half_width_s, amplitude: +A on [t0, t0+w), -A on [t0+w, t0+2w),
-//   else 0;
-//                   repeats (1), gap_s (0) and alternate_sign (false) repeat it (doublets and
-//                   3211s)
+//   step            initial (0), value (1), t_step_s (0): initial before t_step, value from it on
+//   doublet         t_start_s, half_width_s, amplitude: +A on [t0, t0+w), -A on [t0+w, t0+2w),
+//                   else 0; repeats (1), gap_s (0) and alternate_sign (false) repeat it (doublets
+//                   and 3211s)
 //   multistep_3211  t_start_s, unit_s (Δt), amplitude, repeats (1), gap_s (0): +A for 3Δt, -A for
-//   2Δt,
-//                   +A for Δt, -A for Δt (a 3211 maneuver), repeated with gap_s of zero between
+//                   2Δt, +A for Δt, -A for Δt (a 3211 maneuver), repeated with gap_s between
+//                   the repeats
 //   smooth_doublet  t_start_s, half_width_s, amplitude, rise_s: a doublet whose edges are cosine
-//   ramps of
-//                   duration rise_s (smooth pitch-rate doublets, seed 002 Fig. 2)
+//                   ramps of duration rise_s (smooth pitch-rate doublets, seed 002 Fig. 2)
 //   setpoints       times_s [t_1 < t_2 < ...] (s, >= 0) and values [v_1, v_2, ...] (as many):
 //                   initial (default 0) before t_1, v_j from t_j on; time_constant_s tau (>= 0,
 //                   default 0) smooths the steps by a first-order filter started at rest on
@@ -39,7 +36,7 @@
 #include "common/signals.hpp"
 #include "common/time.hpp"
 
-namespace indisim::orchestrator {
+namespace indisim::scenario {
 
 struct ReferenceShape {
   enum class Kind { constant, step, doublet, multistep_3211, smooth_doublet, setpoints };
@@ -79,4 +76,4 @@ class ReferenceGenerator {
   std::vector<double> offsets_;
 };
 
-}  // namespace indisim::orchestrator
+}  // namespace indisim::scenario

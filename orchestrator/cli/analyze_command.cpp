@@ -1,4 +1,4 @@
-#include "orchestrator/analysis/analyze_command.hpp"
+#include "orchestrator/cli/analyze_command.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

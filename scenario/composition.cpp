@@ -1,17 +1,12 @@
-#include "orchestrator/scenario.hpp"
+#include "scenario/composition.hpp"
 
-#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 
-#include "controller/controller_factory.hpp"
-#include "orchestrator/reference.hpp"
-#include "plant/plant_factory.hpp"
-#include "sensors/sensor_emulator.hpp"
-
-namespace indisim::orchestrator {
+namespace indisim::scenario {
 namespace fs = std::filesystem;
 
 namespace {
@@ -151,115 +146,6 @@ std::string emit_yaml(const YAML::Node& root) {
   return std::string(emitter.c_str()) + "\n";
 }
 
-Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
-                       std::int64_t seed_override) {
-  Scenario s;
-  s.root = root;
-  const config::ParamReader top(root, "", context);
-  s.name = top.text("name", "scenario");
-  top.text("description", "");
-  s.seed =
-      static_cast<std::uint64_t>(top.integer("seed", 1, config::Spec{.min = 0, .max = 9.0e15}));
-  if (seed_override >= 0) s.seed = static_cast<std::uint64_t>(seed_override);
-  s.duration = top.duration("duration_s", seconds_to_ns(10.0),
-                            config::Spec{.unit = "s", .min = 0, .max = 1e6, .min_open = true});
-
-  const auto controller_block = top.child("controller");
-  s.period = controller_block.duration("period_s", 10'000'000,
-                                       config::Spec{.unit = "s", .min = 0, .min_open = true});
-  if (s.period <= 0) controller_block.fail("period_s", "must be at least 1 ns");
-  s.steps = s.duration / s.period;
-  if (s.steps < 1) top.fail("duration_s", "shorter than one control period");
-
-  const auto plant_block = top.child("plant");
-  plant::PlantSetup plant = plant::build_plant(plant_block, s.seed);
-  s.plant_model = plant.model_name;
-  s.truth = plant.model->truth_signals();
-  s.actuators = plant.model->actuators();
-  {
-    Eigen::VectorXd y(static_cast<Eigen::Index>(s.truth.size()));
-    plant.model->outputs(0.0, plant.model->initial_state(), plant.model->initial_command(), y);
-    s.initial_truth.assign(y.data(), y.data() + y.size());
-  }
-
-  sensors::load_sensor_params(top.child("sensors"), s.truth, s.actuators);
-
-  const ReferenceGenerator reference(top.child("reference"), s.truth, s.initial_truth);
-  s.references = reference.signals();
-  std::vector<std::string> default_score;
-  for (const auto& signal : s.references) default_score.push_back(signal.name);
-  s.score_signals = top.child("score").text_list("signals", default_score);
-  for (const auto& name : s.score_signals) {
-    if (!s.references.find(name)) {
-      top.child("score").fail("signals", "'" + name + "' has no reference");
-    }
-  }
-
-  const YAML::Node plant_node = root["plant"];
-  const controller::ControllerContext controller_context{s.truth, s.references, s.actuators,
-                                                         s.period, &plant_node};
-  controller::build_controller(controller_block, s.plant_model, controller_context);
-  const auto standbys = top.child("controllers");
-  for (const auto& name : standbys.keys()) {
-    if (name == "controller") standbys.fail(name, "the name 'controller' is the main block's");
-    const auto block = standbys.child(name);
-    if (block.duration("period_s", s.period) != s.period) {
-      block.fail("period_s", "a standby controller runs at the scenario's control period");
-    }
-    controller::build_controller(block, s.plant_model, controller_context);
-    s.standby_controllers.push_back(name);
-  }
-
-  if (root["swaps"]) {
-    top.accept_subtree("swaps");
-    const YAML::Node list = root["swaps"];
-    if (!list.IsSequence()) top.fail("swaps", "expected a list of {t_s, to}");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string path = "swaps[" + std::to_string(i) + "]";
-      const YAML::Node item = list[i];
-      if (!item.IsMap()) throw config::ConfigError(path, "expected {t_s: T, to: NAME}");
-      for (const auto& field : item) {
-        const std::string key = field.first.as<std::string>();
-        if (key != "t_s" && key != "to") throw config::ConfigError(path + "." + key, "unknown key");
-      }
-      if (!item["t_s"] || !item["to"]) throw config::ConfigError(path, "needs t_s and to");
-      double t_s = 0;
-      try {
-        t_s = item["t_s"].as<double>();
-      } catch (const YAML::Exception&) {
-        throw config::ConfigError(path + ".t_s", "expected a number");
-      }
-      if (!(t_s >= 0)) throw config::ConfigError(path + ".t_s", "must be >= 0 s");
-      const std::string to = item["to"].as<std::string>();
-      bool known = to == "controller";
-      for (const auto& name : s.standby_controllers) known = known || name == to;
-      if (!known)
-        throw config::ConfigError(path + ".to",
-                                  "no controller named '" + to + "' (controllers.<NAME>)");
-      const std::int64_t step = ceil_div(seconds_to_ns(t_s), s.period);
-      if (step >= s.steps) throw config::ConfigError(path + ".t_s", "after the end of the run");
-      s.swaps.push_back(ScheduledSwap{step, to});
-    }
-    std::stable_sort(
-        s.swaps.begin(), s.swaps.end(),
-        [](const ScheduledSwap& a, const ScheduledSwap& b) { return a.step < b.step; });
-  }
-
-  s.hot_plug_shadow_steps =
-      top.child("hot_plug").integer("shadow_steps", 10, config::Spec{.min = 0, .max = 1e9});
-
-  const auto timeouts = top.child("timeouts");
-  const config::Spec positive{.unit = "s", .min = 0.05, .max = 3600};
-  s.timeouts.ready_s = timeouts.real("ready_s", s.timeouts.ready_s, positive);
-  s.timeouts.step_s = timeouts.real("step_s", s.timeouts.step_s, positive);
-  s.timeouts.heartbeat_s = timeouts.real("heartbeat_s", s.timeouts.heartbeat_s, positive);
-
-  context.check_unused(root);
-  s.warnings = context.warnings();
-  s.text = emit_yaml(root);
-  return s;
-}
-
 void append_swaps(YAML::Node& root, const std::vector<std::string>& swaps) {
   for (const auto& swap : swaps) {
     const auto colon = swap.find(':');
@@ -278,9 +164,4 @@ void append_swaps(YAML::Node& root, const std::vector<std::string>& swaps) {
   }
 }
 
-Scenario parse_scenario_text(const std::string& text, std::uint64_t seed) {
-  config::LoadContext context;
-  return load_scenario(YAML::Load(text), context, static_cast<std::int64_t>(seed));
-}
-
-}  // namespace indisim::orchestrator
+}  // namespace indisim::scenario

@@ -1,10 +1,10 @@
-#include "orchestrator/reference.hpp"
+#include "scenario/reference.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <set>
 
-namespace indisim::orchestrator {
+namespace indisim::scenario {
 namespace {
 
 ReferenceShape load_shape(const config::ParamReader& block) {
@@ -172,4 +172,4 @@ void ReferenceGenerator::evaluate(Nanoseconds t, std::span<double> out) const {
   for (std::size_t i = 0; i < shapes_.size(); ++i) out[i] = offsets_[i] + shapes_[i].value_at(t_s);
 }
 
-}  // namespace indisim::orchestrator
+}  // namespace indisim::scenario

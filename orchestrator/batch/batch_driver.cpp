@@ -1,0 +1,329 @@
+#include "orchestrator/batch/batch_driver.hpp"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "common/random.hpp"
+#include "orchestrator/batch/batch_spec.hpp"
+#include "orchestrator/batch/lane.hpp"
+#include "orchestrator/batch/progress.hpp"
+#include "orchestrator/batch/report.hpp"
+#include "orchestrator/batch/result_store.hpp"
+#include "orchestrator/batch/worker_pool.hpp"
+#include "orchestrator/component_builders.hpp"
+#include "orchestrator/exit_codes.hpp"
+#include "scenario/composition.hpp"
+
+namespace indisim::batch {
+namespace fs = std::filesystem;
+using orchestrator::RunStatus;
+
+namespace {
+
+// Consecutive restarts of a lane for dead children, without a completed run between them, after
+// which the lane counts as failing; when every lane fails, the batch stops.
+constexpr int kLaneDeathLimit = 3;
+
+using Scenarios = std::map<std::uint64_t, std::shared_ptr<scenario::Scenario>>;
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& line : lines) out += line + "\n";
+  return out;
+}
+
+// The build fingerprint: a hash of this executable's bytes, so rows of different builds never pass
+// as one another.
+std::string build_fingerprint() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx",
+                static_cast<unsigned long long>(hash_name(bytes.str())));
+  return text;
+}
+
+// The scenario of one run exactly as `indisim run` resolves it (overrides, seed recorded in the
+// text).
+std::shared_ptr<scenario::Scenario> resolve_run(const BatchSpec& spec, const RunPoint& point) {
+  config::LoadContext context;
+  const YAML::Node root = scenario::resolve_scenario_file(spec.base, point.overrides, context);
+  auto s = std::make_shared<scenario::Scenario>(
+      orchestrator::load_scenario(root, context, static_cast<std::int64_t>(point.seed)));
+  scenario::record_seed(*s);
+  return s;
+}
+
+// Every run's scenario, validated before anything starts; the first run's warnings are printed.
+Scenarios validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points) {
+  Scenarios scenarios;
+  for (const auto& point : points) {
+    auto s = resolve_run(spec, point);
+    if (point.index == 0) {
+      for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
+    }
+    scenarios[point.index] = std::move(s);
+  }
+  return scenarios;
+}
+
+StoredRun stored_row(const BatchSpec& spec, const RunPoint& point,
+                     const orchestrator::RunResult& result, const std::string& build) {
+  StoredRun row;
+  row.run_id = point.index;
+  row.seed = point.seed;
+  row.status = result.status;
+  row.reason = result.reason;
+  row.varied = point.varied;
+  row.steps = result.steps;
+  row.crashed = result.crashed;
+  for (const auto& [name, value] : result.rms) {
+    if (name == "total")
+      row.metrics.insert(row.metrics.begin(), {"rms.total", value});
+    else
+      row.metrics.emplace_back("rms." + name, value);
+  }
+  for (const auto& [name, value] : result.max_abs)
+    row.metrics.emplace_back("max_abs." + name, value);
+  row.diagnostics = result.controller;
+  row.wall_time_s = result.wall_time_s;
+  row.startup_s = result.startup_s;
+  row.build = build;
+  row.command = run_command_line(spec, point);
+  return row;
+}
+
+// The first `request.workers` free workers, or why they were not found (empty: found).
+std::string find_workers(const BatchRequest& request, std::unique_ptr<WorkerPool>& pool,
+                         std::vector<WorkerPool::Worker>& workers,
+                         const std::atomic<int>& interrupt_signal) {
+  if (request.workers == 0) return "";
+  pool = std::make_unique<WorkerPool>(request.domain, dds::draw_session_id());
+  workers = pool->wait_for(request.workers, request.workers_timeout_s,
+                           [&] { return interrupt_signal != 0; });
+  if (interrupt_signal != 0 || static_cast<int>(workers.size()) >= request.workers) return "";
+  std::ostringstream why;
+  why << "found " << workers.size() << " of " << request.workers << " free workers on domain "
+      << request.domain << " within " << request.workers_timeout_s
+      << " s: is `indisim node worker` running there with the same --domain and discovery option "
+         "(--peers or --discovery-server)?";
+  return why.str();
+}
+
+// Records the batch in a new store; a store of another batch file is refused (false).
+bool open_store(ResultStore& store, const BatchSpec& spec) {
+  if (const auto text = store.meta("batch_file")) return *text == spec.text;
+  std::vector<std::string> sweep_keys;
+  for (const auto& axis : spec.sweep) sweep_keys.push_back(axis.key);
+  store.set_meta("batch_file", spec.text);
+  store.set_meta("varied_keys", join_lines(spec.varied_keys()));
+  store.set_meta("sweep_keys", join_lines(sweep_keys));
+  store.set_meta("run_count", std::to_string(spec.run_count()));
+  return true;
+}
+
+// The lanes: the local ones, then every lane of each worker, no more than the pending runs need.
+std::vector<std::unique_ptr<Lane>> make_lanes(const BatchRequest& request, WorkerPool* pool,
+                                              const std::vector<WorkerPool::Worker>& workers,
+                                              std::size_t pending, const fs::path& logs) {
+  std::vector<std::unique_ptr<LaneHost>> hosts;
+  for (int i = 0; i < request.lanes; ++i) {
+    hosts.push_back(std::make_unique<LocalHost>(i, request.domain, logs));
+  }
+  for (const auto& worker : workers) {
+    for (int slot = 0; slot < worker.lanes; ++slot)
+      hosts.push_back(std::make_unique<RemoteHost>(*pool, worker, slot));
+  }
+  const auto needed = (pending + request.runs_per_lane - 1) / request.runs_per_lane;
+  hosts.resize(std::min(hosts.size(), needed));
+  std::vector<std::unique_ptr<Lane>> lanes;
+  for (std::size_t i = 0; i < hosts.size(); ++i) {
+    lanes.push_back(std::make_unique<Lane>(static_cast<int>(i),
+                                           LaneOptions{request.domain, request.runs_per_lane},
+                                           std::move(hosts[i])));
+  }
+  return lanes;
+}
+
+// Runs the pending runs over the lanes, storing each result as it comes; returns false when the
+// batch stopped early because every lane keeps losing its components.
+class BatchRunner {
+ public:
+  BatchRunner(const BatchRequest& request, const BatchSpec& spec,
+              const std::vector<RunPoint>& points, Scenarios& scenarios, ResultStore& store,
+              const fs::path& out_dir)
+      : request_(request),
+        spec_(spec),
+        points_(points),
+        scenarios_(scenarios),
+        store_(store),
+        out_dir_(out_dir),
+        build_(build_fingerprint()) {}
+
+  bool run(std::vector<std::unique_ptr<Lane>>& lanes, std::deque<std::uint64_t>& pending,
+           ProgressLine& progress, std::uint64_t& done, std::uint64_t& failed,
+           const std::atomic<int>& interrupt_signal) {
+    std::size_t active = 0;
+    while ((!pending.empty() || active > 0) && interrupt_signal == 0) {
+      for (auto& lane : lanes) submit(*lane, pending);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      active = 0;
+      bool all_failing = true;
+      for (auto& lane : lanes) {
+        for (auto& [index, result] : lane->poll()) {
+          store(index, result);
+          ++done;
+          failed += result.status != RunStatus::completed;
+        }
+        active += lane->active();
+        all_failing = all_failing && (lane->retired() || lane->death_streak() >= kLaneDeathLimit);
+      }
+      progress.update(done, failed);
+      if (all_failing) {
+        std::cerr << "\nindisim: every lane lost a component " << kLaneDeathLimit
+                  << " times in a row without completing a run, or lost its worker: stopping the "
+                     "batch (see "
+                  << (out_dir_ / "logs").string() << ")\n";
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  fs::path trace_dir(std::uint64_t index) const {
+    return out_dir_ / "traces" / std::to_string(index);
+  }
+
+  void submit(Lane& lane, std::deque<std::uint64_t>& pending) {
+    while (!pending.empty() && lane.accepts()) {
+      const std::uint64_t index = pending.front();
+      pending.pop_front();
+      fs::path trace;
+      if (request_.keep_traces != "none") {
+        fs::create_directories(trace_dir(index));
+        trace = trace_dir(index) / "trace.csv";
+      }
+      lane.submit(index, scenarios_.at(index), trace);
+    }
+  }
+
+  void store(std::uint64_t index, const orchestrator::RunResult& result) {
+    store_.insert(stored_row(spec_, points_[index], result, build_));
+    if (request_.keep_traces == "failed" && result.status == RunStatus::completed) {
+      fs::remove_all(trace_dir(index));
+    } else if (request_.keep_traces != "none") {
+      std::ofstream(trace_dir(index) / "summary.json", std::ios::trunc) << result.to_json();
+    }
+    scenarios_.erase(index);
+    spdlog::info("run {} {} {}", index, orchestrator::to_string(result.status), result.reason);
+  }
+
+  const BatchRequest& request_;
+  const BatchSpec& spec_;
+  const std::vector<RunPoint>& points_;
+  Scenarios& scenarios_;
+  ResultStore& store_;
+  fs::path out_dir_;
+  std::string build_;
+};
+
+}  // namespace
+
+int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal) {
+  if (request.lanes < 0) {
+    request.lanes = request.workers > 0
+                        ? 0
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  if (request.lanes == 0 && request.workers == 0) {
+    std::cerr << "indisim: --lanes 0 leaves no lane: give --workers W or at least one lane\n";
+    return kExitUsage;
+  }
+  const BatchSpec spec = load_batch_file(request.batch_file);
+  const fs::path out_dir = request.out_dir.empty()
+                               ? fs::path("out") / fs::path(request.batch_file).stem()
+                               : fs::path(request.out_dir);
+  if (ResultStore::exists(out_dir) && !request.resume) {
+    std::cerr
+        << "indisim: " << out_dir.string()
+        << " already holds a result store: continue it with --resume or choose another --out\n";
+    return kExitUsage;
+  }
+  const std::uint64_t total = spec.run_count();
+  std::vector<RunPoint> points;
+  points.reserve(total);
+  for (std::uint64_t index = 0; index < total; ++index) points.push_back(spec.point(index));
+  Scenarios scenarios = validate_runs(spec, points);
+
+  std::unique_ptr<WorkerPool> pool;
+  std::vector<WorkerPool::Worker> workers;
+  if (const auto missing = find_workers(request, pool, workers, interrupt_signal);
+      !missing.empty()) {
+    std::cerr << "indisim: " << missing << "\n";
+    return kExitFailed;
+  }
+  if (interrupt_signal != 0) return kExitInterrupted;
+  for (const auto& worker : workers) {
+    std::printf("worker %08x on %s: %d lanes\n", worker.id, worker.host.c_str(), worker.lanes);
+  }
+
+  ResultStore store(out_dir);
+  if (!open_store(store, spec)) {
+    std::cerr << "indisim: the result store in " << out_dir.string()
+              << " belongs to another batch file\n";
+    return kExitUsage;
+  }
+  const std::set<std::uint64_t> done_before = store.indices();
+  std::deque<std::uint64_t> pending;
+  for (const auto& point : points) {
+    if (done_before.contains(point.index))
+      scenarios.erase(point.index);
+    else
+      pending.push_back(point.index);
+  }
+
+  fs::create_directories(out_dir / "logs");
+  auto logger = spdlog::basic_logger_mt("batch", (out_dir / "logs" / "batch.log").string(), false);
+  spdlog::set_default_logger(logger);
+  spdlog::flush_every(std::chrono::seconds(1));
+  spdlog::info("batch {}: {} runs, {} to do, {} local lanes + {} workers, {} runs per lane",
+               request.batch_file, total, pending.size(), request.lanes, workers.size(),
+               request.runs_per_lane);
+
+  std::uint64_t done = done_before.size();
+  std::uint64_t failed = 0;
+  for (const auto& row : store.rows()) failed += row.status != RunStatus::completed;
+  ProgressLine progress(stdout, total, done);
+  bool stopped_early = false;
+  if (!pending.empty()) {
+    auto lanes = make_lanes(request, pool.get(), workers, pending.size(), out_dir / "logs");
+    BatchRunner runner(request, spec, points, scenarios, store, out_dir);
+    stopped_early = !runner.run(lanes, pending, progress, done, failed, interrupt_signal);
+    // Runs still active (SIGINT, stop) get no row: --resume runs them again.
+    for (auto& lane : lanes) lane->stop();
+  }
+  progress.finish(done, failed);
+  write_results_csv(store.rows(), spec.varied_keys(), out_dir / "results.csv");
+  if (const auto warning = write_report(out_dir); !warning.empty()) {
+    std::cerr << "indisim: warning: " << warning << "\n";
+  }
+  std::printf("results in %s\n", (out_dir / "results.csv").string().c_str());
+  spdlog::info("batch ended: {} of {} runs have a row, {} failed", done, total, failed);
+  spdlog::shutdown();
+  if (interrupt_signal != 0) return kExitInterrupted;
+  return !stopped_early && store.indices().size() == total ? kExitCompleted : kExitFailed;
+}
+
+}  // namespace indisim::batch

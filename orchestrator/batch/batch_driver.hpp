@@ -1,0 +1,28 @@
+// One batch from start to end (`indisim batch`, DESIGN.md "Batches"): validates every run's
+// configuration before anything starts, finds the workers asked for, runs the runs still missing
+// from the result store over local and remote lanes, and writes results.csv and the report.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+namespace indisim::batch {
+
+struct BatchRequest {
+  std::string batch_file;
+  std::string out_dir;  // empty: out/<batch name>
+  int lanes = -1;       // -1: the core count, or none with workers
+  int workers = 0;      // lanes of this many `indisim node worker` hosts too
+  double workers_timeout_s = 30;
+  int runs_per_lane = 1;
+  bool resume = false;
+  std::string keep_traces = "failed";  // none | failed | all
+  int domain = 0;
+};
+
+/// Runs the batch; returns the exit status (orchestrator/exit_codes.hpp). Polls
+/// `interrupt_signal` (the number of a signal that arrived, 0 while none did). Throws
+/// config::ConfigError for a bad configuration, before anything started.
+int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal);
+
+}  // namespace indisim::batch

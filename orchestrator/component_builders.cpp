@@ -1,0 +1,47 @@
+#include "orchestrator/component_builders.hpp"
+
+#include "controller/controller_factory.hpp"
+#include "plant/plant_factory.hpp"
+#include "sensors/sensor_emulator.hpp"
+
+namespace indisim::orchestrator {
+namespace {
+
+class Builders final : public scenario::ComponentBuilders {
+ public:
+  scenario::PlantFacts build_plant(const config::ParamReader& block,
+                                   std::uint64_t seed) const override {
+    plant::PlantSetup setup = plant::build_plant(block, seed);
+    scenario::PlantFacts facts;
+    facts.model = setup.model_name;
+    facts.truth = setup.model->truth_signals();
+    facts.actuators = setup.model->actuators();
+    Eigen::VectorXd y(static_cast<Eigen::Index>(facts.truth.size()));
+    setup.model->outputs(0.0, setup.model->initial_state(), setup.model->initial_command(), y);
+    facts.initial_truth.assign(y.data(), y.data() + y.size());
+    return facts;
+  }
+  void build_sensors(const config::ParamReader& block, const RunFacts& facts) const override {
+    sensors::load_sensor_params(block, facts.truth, facts.actuators);
+  }
+  void build_controller(const config::ParamReader& block, const RunFacts& facts,
+                        const YAML::Node& plant_block) const override {
+    const controller::ControllerContext context{facts.truth, facts.references, facts.actuators,
+                                                facts.period, &plant_block};
+    controller::build_controller(block, facts.plant_model, context);
+  }
+};
+
+}  // namespace
+
+const scenario::ComponentBuilders& component_builders() {
+  static const Builders builders;
+  return builders;
+}
+
+scenario::Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
+                                 std::int64_t seed_override) {
+  return scenario::load_scenario(root, context, component_builders(), seed_override);
+}
+
+}  // namespace indisim::orchestrator

@@ -1,0 +1,22 @@
+// The wiring of every component for validation: scenario::load_scenario builds each block with
+// these (the plant's model, the sensor emulator's parameters, each controller), so that a bad
+// configuration is rejected before anything runs.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+
+#include "common/config.hpp"
+#include "scenario/scenario.hpp"
+
+namespace indisim::orchestrator {
+
+/// The builders of the components this executable holds.
+const scenario::ComponentBuilders& component_builders();
+
+/// scenario::load_scenario with component_builders().
+scenario::Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
+                                 std::int64_t seed_override = -1);
+
+}  // namespace indisim::orchestrator

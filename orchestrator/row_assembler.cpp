@@ -1,0 +1,157 @@
+#include "orchestrator/row_assembler.hpp"
+
+#include <algorithm>
+#include <bit>
+
+#include "common/signals.hpp"
+
+namespace indisim::orchestrator {
+namespace {
+
+// Bit for bit, so that a non-finite command (a diverged controller) equals itself.
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  });
+}
+
+scenario::ReferenceGenerator reference_of(const scenario::Scenario& s) {
+  config::LoadContext context;
+  return scenario::ReferenceGenerator(config::ParamReader(s.root, "", context).child("reference"),
+                                      s.facts.truth, s.facts.initial_truth);
+}
+
+}  // namespace
+
+RowAssembler::RowAssembler(const scenario::Scenario& scenario,
+                           const std::filesystem::path& trace_file, std::size_t window)
+    : scenario_(scenario),
+      reference_(reference_of(scenario)),
+      scorer_(scenario.facts.truth, scenario.facts.references, scenario.score_signals),
+      slots_(window),
+      reference_values_(scenario.facts.references.size()) {
+  const RunFacts& facts = scenario.facts;
+  if (!trace_file.empty()) {
+    trace_ = std::make_unique<TraceWriter>(trace_file, facts.truth, facts.references, facts.truth,
+                                           facts.actuators);
+  }
+}
+
+RowAssembler::Slot* RowAssembler::slot_for(std::int64_t step) {
+  if (step < next_row_ || step >= next_row_ + static_cast<std::int64_t>(slots_.size())) {
+    return nullptr;
+  }
+  Slot& s = slot(step);
+  if (s.step != step) {
+    s.step = step;
+    s.has_truth = s.has_measurement = s.has_command = false;
+    s.crashed = false;
+  }
+  return &s;
+}
+
+bool RowAssembler::add_truth(const TruthFrame& frame) {
+  const std::size_t n = scenario_.facts.truth.size();
+  const auto& values = frame.values();
+  Slot* s = slot_for(frame.step());
+  // The frame's grid holds signal_count values per instant; row k is its last instant, t_k.
+  if (s == nullptr || s->has_truth || frame.signal_count() != n || frame.times_ns().empty() ||
+      values.size() != frame.times_ns().size() * n) {
+    return false;
+  }
+  s->truth.assign(values.end() - static_cast<std::ptrdiff_t>(n), values.end());
+  s->applied.assign(frame.applied_command().begin(), frame.applied_command().end());
+  s->crashed = frame.crashed();
+  s->crash_reason = frame.crash_reason();
+  s->has_truth = true;
+  return true;
+}
+
+bool RowAssembler::add_measurement(const MeasurementFrame& frame) {
+  Slot* s = slot_for(frame.step());
+  if (s == nullptr || s->has_measurement || frame.values().size() != scenario_.facts.truth.size() ||
+      frame.stale().size() != frame.values().size()) {
+    return false;
+  }
+  s->measured.assign(frame.values().begin(), frame.values().end());
+  s->stale.assign(frame.stale().begin(), frame.stale().end());
+  s->has_measurement = true;
+  return true;
+}
+
+bool RowAssembler::add_command(const ActuatorCommand& command) {
+  Slot* s = slot_for(command.step());
+  if (s == nullptr || s->has_command ||
+      command.values().size() != scenario_.facts.actuators.size()) {
+    return false;
+  }
+  s->command.assign(command.values().begin(), command.values().end());
+  s->diagnostic_names.assign(command.diagnostic_names().begin(), command.diagnostic_names().end());
+  s->diagnostic_values.assign(command.diagnostic_values().begin(),
+                              command.diagnostic_values().end());
+  s->has_command = true;
+  return true;
+}
+
+RowAssembler::Outcome RowAssembler::complete() {
+  Outcome outcome;
+  while (true) {
+    Slot& s = slot(next_row_);
+    if (s.step != next_row_ || !s.has_truth || !s.has_measurement || !s.has_command) break;
+    if (next_row_ > 0 && !same_bits(s.applied, previous_command_)) {
+      outcome.end = Outcome::End::inconsistent;
+      outcome.reason = "the plant applied another command over step " +
+                       std::to_string(next_row_ - 1) + " than the trace records";
+      return outcome;
+    }
+    const Nanoseconds t = next_row_ * scenario_.facts.period;
+    reference_.evaluate(t, reference_values_);
+    if (trace_) trace_->write_row(t, s.truth, reference_values_, s.measured, s.stale, s.command);
+    scorer_.add_row(s.truth, reference_values_);
+    previous_command_ = s.command;
+    ++next_row_;
+    ++outcome.rows;
+    if (s.crashed) {
+      outcome.end = Outcome::End::crashed;
+      outcome.reason = s.crash_reason;
+      for (std::size_t i = 0; i < s.truth.size(); ++i) {
+        outcome.at_crash.emplace_back(column_name(scenario_.facts.truth[i], "_at_crash"),
+                                      s.truth[i]);
+      }
+      return outcome;
+    }
+    if (next_row_ == scenario_.facts.steps) {
+      outcome.end = Outcome::End::last_row;
+      return outcome;
+    }
+  }
+  return outcome;
+}
+
+std::string RowAssembler::waiting_for(const SwapSchedule& schedule) const {
+  const Slot& s = slot(next_row_);
+  const bool here = s.step == next_row_;
+  if (!(here && s.has_truth)) return std::string(kPlantComponent);
+  if (!(here && s.has_measurement)) return std::string(kSensorsComponent);
+  return controller_component(schedule.active_at(next_row_));
+}
+
+std::vector<std::pair<std::string, double>> RowAssembler::last_diagnostics() const {
+  // The slot of the last row written still holds it: a frame can only overwrite it for step
+  // next_row + window - 1, which the lookahead never grants before that row is written.
+  std::vector<std::pair<std::string, double>> out;
+  if (next_row_ == 0) return out;
+  const Slot& last = slot(next_row_ - 1);
+  if (last.step != next_row_ - 1) return out;
+  for (std::size_t i = 0; i < last.diagnostic_names.size() && i < last.diagnostic_values.size();
+       ++i) {
+    out.emplace_back(last.diagnostic_names[i], last.diagnostic_values[i]);
+  }
+  return out;
+}
+
+void RowAssembler::close_trace() {
+  if (trace_) trace_->close();
+}
+
+}  // namespace indisim::orchestrator

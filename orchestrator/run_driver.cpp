@@ -1,0 +1,242 @@
+#include "orchestrator/run_driver.hpp"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "common/component_names.hpp"
+#include "common/dds/participant.hpp"
+#include "controller/node/controller_node.hpp"
+#include "orchestrator/component_builders.hpp"
+#include "orchestrator/exit_codes.hpp"
+#include "orchestrator/node/orchestrator_node.hpp"
+#include "orchestrator/process_supervisor.hpp"
+#include "plant/node/plant_node.hpp"
+#include "scenario/composition.hpp"
+#include "sensors/node/sensors_node.hpp"
+
+namespace indisim::orchestrator {
+namespace fs = std::filesystem;
+namespace {
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+dds::NodeOptions with_sleep(dds::NodeOptions options, const std::map<std::string, int>& slow,
+                            const std::string& component) {
+  if (auto found = slow.find(component); found != slow.end()) {
+    options.test_step_sleep_us = found->second;
+  }
+  return options;
+}
+
+// The three component nodes in this process (inprocess mode), over the same topics as processes
+// mode.
+struct InProcessComponents {
+  dds::Participant plant_participant, sensors_participant, controller_participant;
+  std::vector<std::unique_ptr<dds::Node>> nodes;
+
+  InProcessComponents(dds::Dispatcher& dispatcher, const dds::NodeOptions& options,
+                      const std::map<std::string, int>& slow,
+                      const std::vector<std::string>& standby_names)
+      : plant_participant({options.domain, options.session, "plant", true}),
+        sensors_participant({options.domain, options.session, "sensors", true}),
+        controller_participant({options.domain, options.session, "controller", true}) {
+    nodes.push_back(plant::make_plant_node(
+        plant_participant, dispatcher, with_sleep(options, slow, std::string(kPlantComponent))));
+    nodes.push_back(
+        sensors::make_sensors_node(sensors_participant, dispatcher,
+                                   with_sleep(options, slow, std::string(kSensorsComponent))));
+    nodes.push_back(
+        controller::make_controller_node(controller_participant, dispatcher,
+                                         with_sleep(options, slow, std::string(kMainController))));
+    // Standbys share the main controller's participant: in one process a participant per controller
+    // would only add discovery traffic.
+    for (const auto& name : standby_names) {
+      dds::NodeOptions standby = with_sleep(options, slow, controller_component(name));
+      standby.controller_name = name;
+      nodes.push_back(
+          controller::make_controller_node(controller_participant, dispatcher, standby));
+    }
+  }
+  ~InProcessComponents() {
+    // The nodes before the participants they use.
+    nodes.clear();
+  }
+};
+
+// The validated scenario of the run, with the seed it uses recorded in its text.
+std::shared_ptr<scenario::Scenario> validated_scenario(const RunRequest& request) {
+  config::LoadContext context;
+  YAML::Node root = scenario::resolve_scenario_file(request.scenario_file, request.sets, context);
+  scenario::append_swaps(root, request.swaps);
+  auto s = std::make_shared<scenario::Scenario>(load_scenario(root, context, request.seed));
+  for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
+  scenario::record_seed(*s);
+  return s;
+}
+
+void spawn_children(ProcessSupervisor& supervisor, const RunRequest& request, std::uint32_t session,
+                    const scenario::Scenario& s, const fs::path& logs) {
+  auto node_arguments = [&](const std::string& component) {
+    return std::vector<std::string>{"node",      component,
+                                    "--session", std::to_string(session),
+                                    "--domain",  std::to_string(request.domain)};
+  };
+  for (const std::string component : {"plant", "sensors", "controller"}) {
+    auto arguments = node_arguments(component);
+    if (auto found = request.test_slow.find(component); found != request.test_slow.end()) {
+      arguments.push_back("--test-step-sleep-us");
+      arguments.push_back(std::to_string(found->second));
+    }
+    supervisor.spawn(component, arguments, logs / (component + ".log"));
+  }
+  for (const auto& name : s.facts.standby_controllers) {
+    auto arguments = node_arguments("controller");
+    arguments.insert(arguments.end(), {"--name", name});
+    supervisor.spawn(controller_component(name), arguments, logs / ("controller-" + name + ".log"));
+  }
+}
+
+void print_summary(const RunResult& result, const fs::path& out_dir) {
+  std::printf("run %s  scenario %s  seed %llu\n", result.run_id.c_str(), result.scenario.c_str(),
+              static_cast<unsigned long long>(result.seed));
+  std::printf("status %s%s%s\n", std::string(to_string(result.status)).c_str(),
+              result.reason.empty() ? "" : ": ", result.reason.c_str());
+  std::printf("steps %lld  sim %.3f s  wall %.3f s  startup %.3f s  (%.0fx real time)\n",
+              static_cast<long long>(result.steps), result.sim_time_s, result.wall_time_s,
+              result.startup_s,
+              result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0);
+  if (result.crashed) std::printf("crashed: %s\n", result.crash_reason.c_str());
+  for (const auto& [name, value] : result.rms) {
+    std::printf("rms.%-10s %s\n", name.c_str(), json_number(value).c_str());
+  }
+  std::printf("score (rms.total) %s\n",
+              json_number(result.rms.empty() ? 0.0 : result.rms.back().second).c_str());
+  std::printf("outputs in %s\n", out_dir.string().c_str());
+}
+
+void write_outputs(const RunResult& result, const fs::path& out_dir) {
+  for (const auto& join : result.joins) {
+    if (join.file.empty()) continue;
+    fs::create_directories((out_dir / join.file).parent_path());
+    write_text(out_dir / join.file, join.block_yaml);
+  }
+  write_text(out_dir / "summary.json", result.to_json());
+}
+
+}  // namespace
+
+int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_signal) {
+  const auto scenario = validated_scenario(request);
+  const fs::path out_dir =
+      request.out_dir.empty() ? fs::path("out") / scenario->name() : fs::path(request.out_dir);
+  fs::create_directories(out_dir / "logs");
+  write_text(out_dir / "scenario.yaml", scenario->text);
+  for (const char* stale : {"summary.json", "trace.csv", "joins"}) fs::remove_all(out_dir / stale);
+
+  auto logger = spdlog::basic_logger_mt("orchestrator",
+                                        (out_dir / "logs" / "orchestrator.log").string(), true);
+  spdlog::set_default_logger(logger);
+  spdlog::flush_every(std::chrono::seconds(1));
+
+  const std::uint32_t session = dds::draw_session_id();
+  const dds::RunKey key{session, 0};
+  const std::string run_id = dds::format_run_id(key);
+  const char* mode = request.in_process ? "inprocess" : "processes";
+  spdlog::info("run {} scenario {} mode {} domain {}", run_id, scenario->name(), mode,
+               request.domain);
+  // Printed first, so a user can hot-plug a controller or request a swap while the run goes on.
+  std::printf("run %s started: scenario %s, %s mode, outputs in %s\n", run_id.c_str(),
+              scenario->name().c_str(), mode, out_dir.string().c_str());
+  std::fflush(stdout);
+
+  ProcessSupervisor supervisor;
+  const bool in_process = request.spawn_components && request.in_process;
+  if (request.spawn_components && !request.in_process) {
+    spawn_children(supervisor, request, session, *scenario, out_dir / "logs");
+  }
+  dds::Dispatcher dispatcher(in_process ? dds::Dispatcher::Mode::dedicated_thread
+                                        : dds::Dispatcher::Mode::inline_in_listener);
+  std::unique_ptr<InProcessComponents> components;
+  if (in_process) {
+    dds::NodeOptions options;
+    options.domain = request.domain;
+    options.session = session;
+    components = std::make_unique<InProcessComponents>(dispatcher, options, request.test_slow,
+                                                       scenario->facts.standby_controllers);
+  }
+  auto participant = std::make_unique<dds::Participant>(
+      dds::ParticipantOptions{request.domain, session, "orchestrator", in_process});
+  auto node = std::make_unique<OrchestratorNode>(*participant, dispatcher);
+  node->start(RunSpec{key, scenario, out_dir / "trace.csv", request.pace, run_id});
+
+  RunResult result;
+  bool finished = false;
+  bool component_died = false;
+  while (!finished) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(request.pace > 0 ? 1 : 5));
+    if (interrupt_signal != 0)
+      node->fail(key, "interrupted by signal " + std::to_string(interrupt_signal.load()));
+    if (auto death = supervisor.check()) {
+      // A standby that dies only leaves the run without it; if it was in charge, its silence fails
+      // the run through the orchestrator's heartbeat watch.
+      if (controller_of_component(*death)) {
+        spdlog::warn("run {}: {}", run_id, *death);
+      } else {
+        node->abandon(key, *death);
+        component_died = true;
+      }
+    }
+    for (auto& [finished_key, run_result] : node->poll()) {
+      result = std::move(run_result);
+      finished = true;
+    }
+  }
+  if (component_died) {
+    // Not told over DDS (OrchestratorNode::abandon says why), the others are terminated. Nor are
+    // this process's DDS entities deleted: that sends to every matched peer, the dead one too, and
+    // a port mutex the dead process left locked makes each of those sends wait 1 s (1 to 3 s
+    // measured, past the 5 s bound with the rest). They go with the process; its shared memory and
+    // the dead processes' is removed here.
+    supervisor.stop_all(1.0);  // after a reported death: SIGTERM at once
+    clean_stale_shared_memory();
+    remove_own_shared_memory();
+  } else {
+    node->shutdown(session);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // No dispatched work may run once a node it belongs to is gone: stop the dispatcher first.
+    dispatcher.stop();
+    node.reset();
+    participant.reset();
+    components.reset();
+    supervisor.stop_all(1.0);  // children exit within ~0.3 s of RUN_SHUTDOWN
+    if (supervisor.any_abnormal_exit()) clean_stale_shared_memory();
+  }
+  result.run_id = run_id;
+  write_outputs(result, out_dir);
+  print_summary(result, out_dir);
+  spdlog::info("run {} ended: {} {}", run_id, to_string(result.status), result.reason);
+  spdlog::shutdown();
+  const int exit_code = interrupt_signal != 0                   ? kExitInterrupted
+                        : result.status == RunStatus::completed ? kExitCompleted
+                                                                : kExitFailed;
+  if (component_died) {
+    std::fflush(nullptr);
+    std::_Exit(exit_code);  // without the DDS teardown, as said above
+  }
+  return exit_code;
+}
+
+}  // namespace indisim::orchestrator

@@ -1,0 +1,135 @@
+#include "scenario/scenario.hpp"
+
+#include "scenario/composition.hpp"
+#include "scenario/reference.hpp"
+
+namespace indisim::scenario {
+namespace {
+
+ConfigBlock block_of(const std::string& path, const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return ConfigBlock{path, "{}\n"};
+  return ConfigBlock{path, emit_yaml(node)};
+}
+
+std::vector<ScheduledSwap> load_swaps(const YAML::Node& root, const config::ParamReader& top,
+                                      const RunFacts& facts) {
+  std::vector<ScheduledSwap> swaps;
+  if (!root["swaps"]) return swaps;
+  top.accept_subtree("swaps");
+  const YAML::Node list = root["swaps"];
+  if (!list.IsSequence()) top.fail("swaps", "expected a list of {t_s, to}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = "swaps[" + std::to_string(i) + "]";
+    const YAML::Node item = list[i];
+    if (!item.IsMap()) throw config::ConfigError(path, "expected {t_s: T, to: NAME}");
+    for (const auto& field : item) {
+      const std::string key = field.first.as<std::string>();
+      if (key != "t_s" && key != "to") throw config::ConfigError(path + "." + key, "unknown key");
+    }
+    if (!item["t_s"] || !item["to"]) throw config::ConfigError(path, "needs t_s and to");
+    double t_s = 0;
+    try {
+      t_s = item["t_s"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw config::ConfigError(path + ".t_s", "expected a number");
+    }
+    if (!(t_s >= 0)) throw config::ConfigError(path + ".t_s", "must be >= 0 s");
+    const std::string to = item["to"].as<std::string>();
+    bool known = to == kMainController;
+    for (const auto& name : facts.standby_controllers) known = known || name == to;
+    if (!known) {
+      throw config::ConfigError(path + ".to",
+                                "no controller named '" + to + "' (controllers.<NAME>)");
+    }
+    const std::int64_t step = ceil_div(seconds_to_ns(t_s), facts.period);
+    if (step >= facts.steps) throw config::ConfigError(path + ".t_s", "after the end of the run");
+    swaps.push_back(ScheduledSwap{step, to});
+  }
+  return swaps;
+}
+
+}  // namespace
+
+Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
+                       const ComponentBuilders& builders, std::int64_t seed_override) {
+  Scenario s;
+  RunFacts& facts = s.facts;
+  s.root = root;
+  const config::ParamReader top(root, "", context);
+  facts.scenario = top.text("name", "scenario");
+  top.text("description", "");
+  facts.seed =
+      static_cast<std::uint64_t>(top.integer("seed", 1, config::Spec{.min = 0, .max = 9.0e15}));
+  if (seed_override >= 0) facts.seed = static_cast<std::uint64_t>(seed_override);
+  s.duration = top.duration("duration_s", seconds_to_ns(10.0),
+                            config::Spec{.unit = "s", .min = 0, .max = 1e6, .min_open = true});
+
+  const auto controller_block = top.child("controller");
+  facts.period = controller_block.duration("period_s", 10'000'000,
+                                           config::Spec{.unit = "s", .min = 0, .min_open = true});
+  if (facts.period <= 0) controller_block.fail("period_s", "must be at least 1 ns");
+  facts.steps = s.duration / facts.period;
+  if (facts.steps < 1) top.fail("duration_s", "shorter than one control period");
+
+  PlantFacts plant = builders.build_plant(top.child("plant"), facts.seed);
+  facts.plant_model = plant.model;
+  facts.truth = std::move(plant.truth);
+  facts.actuators = std::move(plant.actuators);
+  facts.initial_truth = std::move(plant.initial_truth);
+
+  builders.build_sensors(top.child("sensors"), facts);
+
+  const ReferenceGenerator reference(top.child("reference"), facts.truth, facts.initial_truth);
+  facts.references = reference.signals();
+  std::vector<std::string> default_score;
+  for (const auto& signal : facts.references) default_score.push_back(signal.name);
+  s.score_signals = top.child("score").text_list("signals", default_score);
+  for (const auto& name : s.score_signals) {
+    if (!facts.references.find(name)) {
+      top.child("score").fail("signals", "'" + name + "' has no reference");
+    }
+  }
+
+  const YAML::Node plant_node = root["plant"];
+  builders.build_controller(controller_block, facts, plant_node);
+  const auto standbys = top.child("controllers");
+  for (const auto& name : standbys.keys()) {
+    if (name == kMainController) standbys.fail(name, "the name 'controller' is the main block's");
+    const auto block = standbys.child(name);
+    if (block.duration("period_s", facts.period) != facts.period) {
+      block.fail("period_s", "a standby controller runs at the scenario's control period");
+    }
+    builders.build_controller(block, facts, plant_node);
+    facts.standby_controllers.push_back(name);
+  }
+  facts.swaps = SwapSchedule(load_swaps(root, top, facts));
+
+  s.hot_plug_shadow_steps =
+      top.child("hot_plug").integer("shadow_steps", 10, config::Spec{.min = 0, .max = 1e9});
+  const auto timeouts = top.child("timeouts");
+  const config::Spec positive{.unit = "s", .min = 0.05, .max = 3600};
+  s.timeouts.ready_s = timeouts.real("ready_s", s.timeouts.ready_s, positive);
+  s.timeouts.step_s = timeouts.real("step_s", s.timeouts.step_s, positive);
+  s.timeouts.heartbeat_s = timeouts.real("heartbeat_s", s.timeouts.heartbeat_s, positive);
+
+  context.check_unused(root);
+  s.warnings = context.warnings();
+  s.text = emit_yaml(root);
+
+  for (const char* path : {"plant", "sensors", "reference", "controller"}) {
+    facts.blocks.push_back(block_of(path, root[path]));
+  }
+  for (const auto& name : facts.standby_controllers) {
+    facts.blocks.push_back(block_of("controllers." + name, root["controllers"][name]));
+  }
+  return s;
+}
+
+void record_seed(Scenario& scenario) {
+  YAML::Node resolved = YAML::Clone(scenario.root);
+  resolved["seed"] = scenario.facts.seed;
+  scenario.root = resolved;
+  scenario.text = emit_yaml(resolved);
+}
+
+}  // namespace indisim::scenario
