@@ -1,9 +1,8 @@
 #include "controller/node/controller_node.hpp"
 
+#include "controller/controller_factory.hpp"
 #include "idl/ActuatorCommandsPubSubTypes.h"
 #include "idl/MeasurementFramesPubSubTypes.h"
-
-#include "controller/controller_factory.hpp"
 #include "scenario/composition.hpp"
 #include "scenario/reference.hpp"
 

@@ -1,12 +1,12 @@
 #include "plant/node/plant_node.hpp"
 
+#include "command_path/command_path_params.hpp"
 #include "idl/ActuatorCommandsPubSubTypes.h"
 #include "idl/StepGrantPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
-
 #include "plant/plant_factory.hpp"
 #include "plant/plant_runner.hpp"
-#include "sensors/sensor_emulator.hpp"
+#include "vehicles/vehicle_catalogue.hpp"
 
 namespace indisim::plant {
 namespace {
@@ -83,11 +83,11 @@ dds::TransitionResult PlantComponent::configure(const dds::RunKey&, const RunFac
   const config::ParamReader sensors_block(YAML::Load(facts.block("sensors").yaml), "sensors",
                                           context);
   PlantSetup setup = build_plant(plant_block, facts.seed);
-  const auto sensor_params =
-      sensors::load_sensor_params(sensors_block, facts.truth, facts.actuators);
+  auto command_path = command_path::load_command_path_params(sensors_block, facts.actuators,
+                                                             vehicles::is_vocabulary_signal);
   run.runner = std::make_unique<PlantRunner>(std::move(setup.disturbances), std::move(setup.model),
-                                             setup.integrator, sensor_params.command, facts.period,
-                                             setup.output_step);
+                                             setup.integrator, std::move(command_path),
+                                             facts.period, setup.output_step);
   run.steps = facts.steps;
   run.period = facts.period;
   run.schedule = facts.swaps;

@@ -2,7 +2,6 @@
 
 #include "idl/MeasurementFramesPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
-
 #include "sensors/sensor_emulator.hpp"
 #include "sensors/truth_history.hpp"
 

@@ -57,7 +57,7 @@ constexpr Nanoseconds kPeriod = 10'000'000;     // ns, 10 ms control period
 constexpr Nanoseconds kOutputStep = 1'000'000;  // ns, 1 ms truth grid
 
 PlantRunner runaway_runner(double t_fail_s, Nanoseconds command_delay) {
-  std::vector<sensors::CommandChannelParams> command_path(1);
+  std::vector<command_path::CommandChannelParams> command_path(1);
   command_path[0].delay = command_delay;
   return PlantRunner(nullptr, std::make_unique<RunawayModel>(t_fail_s), IntegratorParams{},
                      command_path, kPeriod, kOutputStep);
