@@ -1,22 +1,22 @@
-// The raw Fast DDS hop that DESIGN.md's lockstep target is measured against: two processes, one TruthFrame
-// of the demo's size bounced back and forth, RELIABLE, KEEP_LAST 1, synchronous publication, default
-// transports, the echo written from the reader listener (the cheapest delivery path). Prints the median
-// round trip and the raw hop (half of it) in microseconds.
+// The raw Fast DDS hop that DESIGN.md's lockstep target is measured against: two processes, one
+// TruthFrame of the demo's size bounced back and forth, RELIABLE, KEEP_LAST 1, synchronous
+// publication, default transports, the echo written from the reader listener (the cheapest delivery
+// path). Prints the median round trip and the raw hop (half of it) in microseconds.
 //
 //   indisim_dds_ping_pong [round_trips] [points] [signals] [domain]
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -78,7 +78,8 @@ void open(Endpoint& e, int domain, const char* out_topic, const char* in_topic) 
   rq.history().kind = KEEP_LAST_HISTORY_QOS;
   rq.history().depth = 1;
   e.writer = e.participant->create_publisher(PUBLISHER_QOS_DEFAULT)->create_datawriter(out, wq);
-  e.reader = e.participant->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(in, rq, &e);
+  e.reader =
+      e.participant->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(in, rq, &e);
   if (!e.writer || !e.reader) {
     std::fprintf(stderr, "cannot create entities\n");
     std::exit(1);
@@ -139,12 +140,13 @@ int main(int argc, char** argv) {
       continue;
     }
     const auto stop = std::chrono::steady_clock::now();
-    if (i >= 200) samples.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    if (i >= 200)
+      samples.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
   }
   std::sort(samples.begin(), samples.end());
   const double median = samples[samples.size() / 2];
-  std::printf("dds ping-pong: %zu round trips, message %d points x %d signals\n", samples.size(), points,
-              signals);
+  std::printf("dds ping-pong: %zu round trips, message %d points x %d signals\n", samples.size(),
+              points, signals);
   std::printf("median round trip %.1f us; raw hop %.1f us; p90 round trip %.1f us\n", median,
               median / 2, samples[samples.size() * 9 / 10]);
   kill(child, SIGKILL);

@@ -1,8 +1,8 @@
 // Seeded, counter-based random streams (DESIGN.md: "Seeded per-signal random streams").
 //
-// A stream is identified by the run seed and a name ("sensors.q.noise"); draw n of a stream is a pure
-// function of (seed, name, n). Nothing depends on the order in which streams are used, on threads or on the
-// deployment, so the same seed gives the same numbers in every process layout.
+// A stream is identified by the run seed and a name ("sensors.q.noise"); draw n of a stream is a
+// pure function of (seed, name, n). Nothing depends on the order in which streams are used, on
+// threads or on the deployment, so the same seed gives the same numbers in every process layout.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +35,9 @@ class RandomStream {
       : key_(mix64(mix64(seed) ^ hash_name(name))) {}
 
   /// Raw 64 random bits of draw n.
-  std::uint64_t bits(std::uint64_t n) const { return mix64(key_ ^ mix64(n + 0x632BE59BD9B4E019ull)); }
+  std::uint64_t bits(std::uint64_t n) const {
+    return mix64(key_ ^ mix64(n + 0x632BE59BD9B4E019ull));
+  }
   /// Uniform on the open interval (0, 1): never exactly 0 or 1.
   double uniform(std::uint64_t n) const {
     return (static_cast<double>(bits(n) >> 11) + 0.5) * (1.0 / 9007199254740992.0);

@@ -1,6 +1,6 @@
 // Simulation time: int64 nanoseconds everywhere (DESIGN.md principle 2).
-// Sample times such as 0.0192 s and delays such as 0.0397 s are exact in ns, and instants are computed
-// as n * period, never by accumulating floating-point steps.
+// Sample times such as 0.0192 s and delays such as 0.0397 s are exact in ns, and instants are
+// computed as n * period, never by accumulating floating-point steps.
 #pragma once
 
 #include <cmath>
@@ -19,7 +19,9 @@ inline Nanoseconds seconds_to_ns(double seconds) {
 }
 
 /// Converts ns to seconds for use in model equations; exact for |t| < 2^53 ns (104 days).
-inline double ns_to_seconds(Nanoseconds t) { return static_cast<double>(t) * 1e-9; }
+inline double ns_to_seconds(Nanoseconds t) {
+  return static_cast<double>(t) * 1e-9;
+}
 
 /// Prints t exactly as seconds with 9 decimals ("12.019200000"), for trace.csv.
 std::string format_seconds_exact(Nanoseconds t);

@@ -1,15 +1,18 @@
-// The interface every vehicle model implements (agilib ModelBase style): derivatives from state and input,
-// truth outputs from state and input, and an envelope check. Models are pure: no DDS, no clocks, no
-// randomness of their own (turbulence comes in through Disturbances, a pure function of time once drawn).
+// The interface every vehicle model implements (agilib ModelBase style): derivatives from state and
+// input, truth outputs from state and input, and an envelope check. Models are pure: no DDS, no
+// clocks, no randomness of their own (turbulence comes in through Disturbances, a pure function of
+// time once drawn).
 //
 // Conventions shared by all models:
 // - One flat state vector; each model documents its index enum in its header.
 // - `command` is the actuator command u_c as delivered to the actuators (after the command path),
-//   held constant by the integrator between switching instants. Actuator dynamics and limits are part of
-//   the model's state and derivatives.
-// - `outputs` returns the truth signals in the order of `truth_signals()`; they include the actuator
-//   positions (measured signals too) and everything the sensor emulator may sample (specific forces...).
-// - Time arguments are seconds (double) inside the equations; the integrator converts from int64 ns.
+//   held constant by the integrator between switching instants. Actuator dynamics and limits are
+//   part of the model's state and derivatives.
+// - `outputs` returns the truth signals in the order of `truth_signals()`; they include the
+//   actuator positions (measured signals too) and everything the sensor emulator may sample
+//   (specific forces...).
+// - Time arguments are seconds (double) inside the equations; the integrator converts from int64
+//   ns.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,7 +27,8 @@ class PlantModel {
  public:
   virtual ~PlantModel() = default;
 
-  /// The actuator commands this model takes, in order (names from DESIGN.md: u, delta_e, omega1 ...).
+  /// The actuator commands this model takes, in order (names from DESIGN.md: u, delta_e, omega1
+  /// ...).
   virtual const SignalLayout& actuators() const = 0;
   /// The truth signals `outputs` produces, in order.
   virtual const SignalLayout& truth_signals() const = 0;
@@ -45,8 +49,9 @@ class PlantModel {
                        const Eigen::Ref<const Eigen::VectorXd>& command,
                        Eigen::Ref<Eigen::VectorXd> y) const = 0;
 
-  /// Checked on the truth at every control instant: a reason when it is outside the scenario's envelope
-  /// (the run then ends as `crashed`). Non-finite values are caught by the caller before this is called.
+  /// Checked on the truth at every control instant: a reason when it is outside the scenario's
+  /// envelope (the run then ends as `crashed`). Non-finite values are caught by the caller before
+  /// this is called.
   virtual std::optional<std::string> envelope_violation(
       const Eigen::Ref<const Eigen::VectorXd>& y) const = 0;
 };

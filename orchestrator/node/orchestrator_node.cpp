@@ -130,36 +130,37 @@ OrchestratorNode::ActiveRun* OrchestratorNode::running(std::uint32_t session, st
   return found->second->phase == ActiveRun::Phase::running ? found->second.get() : nullptr;
 }
 
-void OrchestratorNode::on_truths(const TruthFrames& frames) {
+template <class Frames, class Add>
+void OrchestratorNode::take(const Frames& frames, Add add) {
   std::lock_guard lock(mutex_);
-  for (const TruthFrame& frame : frames.entries()) {
-    ActiveRun* run = running(frames.session(), frame.run());
+  for (const auto& entry : frames.entries()) {
+    ActiveRun* run = running(frames.session(), entry.run());
     if (run == nullptr) continue;
-    if (!run->rows.add_truth(frame)) ++run->out_of_order;
+    const std::optional<bool> fitted = add(*run, entry);
+    if (!fitted) continue;
+    if (!*fitted) ++run->out_of_order;
     complete_rows(*run);
   }
+}
+
+void OrchestratorNode::on_truths(const TruthFrames& frames) {
+  take(frames, [](ActiveRun& run, const TruthFrame& frame) -> std::optional<bool> {
+    return run.rows.add_truth(frame);
+  });
 }
 
 void OrchestratorNode::on_measurements(const MeasurementFrames& frames) {
-  std::lock_guard lock(mutex_);
-  for (const MeasurementFrame& frame : frames.entries()) {
-    ActiveRun* run = running(frames.session(), frame.run());
-    if (run == nullptr) continue;
-    if (!run->rows.add_measurement(frame)) ++run->out_of_order;
-    complete_rows(*run);
-  }
+  take(frames, [](ActiveRun& run, const MeasurementFrame& frame) -> std::optional<bool> {
+    return run.rows.add_measurement(frame);
+  });
 }
 
 void OrchestratorNode::on_commands(const ActuatorCommands& commands) {
-  std::lock_guard lock(mutex_);
-  for (const ActuatorCommand& command : commands.entries()) {
-    ActiveRun* run = running(commands.session(), command.run());
-    if (run == nullptr) continue;
+  take(commands, [&](ActiveRun& run, const ActuatorCommand& command) -> std::optional<bool> {
     // Standby commands never reach the trace: only the controller in charge at that step.
-    if (commands.controller() != run->schedule.active_at(command.step())) continue;
-    if (!run->rows.add_command(command)) ++run->out_of_order;
-    complete_rows(*run);
-  }
+    if (commands.controller() != run.schedule.active_at(command.step())) return std::nullopt;
+    return run.rows.add_command(command);
+  });
 }
 
 void OrchestratorNode::complete_rows(ActiveRun& run) {

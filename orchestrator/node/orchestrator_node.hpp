@@ -84,6 +84,11 @@ class OrchestratorNode {
   struct ActiveRun;
   /// The run a frame entry of `session` is for, when it is running here; counts what is foreign.
   ActiveRun* running(std::uint32_t session, std::uint32_t run);
+  /// Hands every entry of `frames` of a run running here to `add(run, entry)`: true when it went
+  /// into a row, false when it did not fit (out of order), nullopt when it is not the run's to take
+  /// (a standby's command); then writes the rows it completed.
+  template <class Frames, class Add>
+  void take(const Frames& frames, Add add);
   void on_truths(const TruthFrames& frames);
   void on_measurements(const MeasurementFrames& frames);
   void on_commands(const ActuatorCommands& commands);

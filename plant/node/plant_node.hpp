@@ -2,9 +2,9 @@
 // common/dds/component_node.hpp).
 //
 // Inputs:  run_control (the run facts, the blocks `plant` and `sensors`, whose `cmd` keys configure
-//          the command path that runs here), step_grant (how far it may go, and the controller schedule), actuator_commands
-//          (u_c(k) of every controller; only the one in charge at step k per the schedule drives
-//          the plant).
+//          the command path that runs here), step_grant (how far it may go, and the controller
+//          schedule), actuator_commands (u_c(k) of every controller; only the one in charge at step
+//          k per the schedule drives the plant).
 // Outputs: truth frame k+1 after integrating [t_k, t_k+1] with u_c(k), with the command it
 //          applied; truth frame 0 (initial truth) after the first grant; the frames of every run
 //          of a session advanced while handling the samples available go out in one truth_frames
