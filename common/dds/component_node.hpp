@@ -7,8 +7,9 @@
 //   RUN_CONFIGURE  Component::configure(key, facts, run) builds the component's state of the run
 //                  from the run facts and its own block(s) (common/run_facts.hpp) and returns a
 //                  TransitionResult. On success the status is CONFIGURING, then READY once every
-//                  endpoint has matched: both ends of each path, since a sample written right after
-//                  a match can be lost (Fast DDS #2641, #3009); the orchestrator grants the first
+//                  endpoint has matched all the run's peers (RunRecord::output_readers,
+//                  input_writers): both ends of each path, since a sample written right after a
+//                  match can be lost (Fast DDS #2641, #3009); the orchestrator grants the first
 //                  step after the last READY. On failure (or an exception) the status is FAILED
 //                  with the reason and the run is not kept. A repeated CONFIGURE of a run (control
 //                  samples are durable) changes nothing.
@@ -109,6 +110,11 @@ struct RunRecord {
   std::string block_yaml;
   bool stopped = false;  // failed, or ended by the component (a crash): takes no further input
   bool ready = false;    // READY was reported
+  /// The peers of the run at each end of the node's step paths, set on configure where they are
+  /// not these (standby controllers read measurements and write commands too): readers of the
+  /// output, and writers of the input.
+  int output_readers = 2;
+  int input_writers = 1;
   std::int64_t foreign_before = 0;  // the node's foreign count when the run was configured
 };
 
@@ -180,8 +186,6 @@ class ComponentNode final : public Node {
           std::lock_guard lock(mutex_);
           component_->drained();
         });
-    require_matched([this] { return output_.matched_readers(); }, 2);
-    require_matched([this] { return input_->matched_writers(); }, 1);
     std::function<void()> after_control;
     if constexpr (requires(Component & c) { c.after_run_control(); }) {
       after_control = [this] {
@@ -376,9 +380,14 @@ class ComponentNode final : public Node {
     for (const auto& endpoint : endpoints_) {
       if (endpoint.matched() < endpoint.required) return;
     }
+    const int output_readers = output_.matched_readers();
+    const int input_writers = input_->matched_writers();
     std::lock_guard lock(mutex_);
     for (auto& [key, run] : runs_) {
-      if (run->ready) continue;
+      if (run->ready || output_readers < run->output_readers ||
+          input_writers < run->input_writers) {
+        continue;
+      }
       run->ready = true;
       status_.update(key, COMPONENT_READY, -1, 0, counters_of(*run));
     }

@@ -230,7 +230,8 @@ DataWriter* Participant::create_writer(Topic* topic, const std::string& profile)
 DataReader* Participant::create_reader(Topic* topic, const std::string& profile,
                                        DataReaderListener* listener) {
   DataReader* reader = subscriber_->create_datareader_with_profile(
-      topic, profile_for(profile), listener, StatusMask::data_available());
+      topic, profile_for(profile), listener,
+      StatusMask::data_available() << StatusMask::subscription_matched());
   if (reader == nullptr) {
     throw std::runtime_error("cannot create DDS reader on " + topic->get_name() + " with profile " +
                              profile);

@@ -10,6 +10,7 @@
 // process (INDISIM_DDS_PEERS, INDISIM_DISCOVERY_SERVER), so child processes inherit it.
 #pragma once
 
+#include <atomic>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -235,6 +236,11 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
   void on_data_available(eprosima::fastdds::dds::DataReader*) override { dispatcher_.post(this); }
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
+    matched_.store(info.current_count, std::memory_order_relaxed);
+  }
   void process() override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
@@ -242,11 +248,10 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
     }
     if (on_drained_) on_drained_();
   }
-  int matched_writers() const {
-    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
-    reader_->get_subscription_matched_status(status);
-    return status.current_count;
-  }
+  /// The writers this reader has matched, as its match callbacks last said: no lock is taken, so a
+  /// caller may hold any of its own (the orchestrator reads it under its lock, which a listener of
+  /// this reader takes while Fast DDS holds the reader's).
+  int matched_writers() const { return matched_.load(std::memory_order_relaxed); }
 
  private:
   Participant& participant_;
@@ -254,6 +259,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   Callback on_sample_;
   std::function<void()> on_drained_;
   Sample sample_;
+  std::atomic<int> matched_{0};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 

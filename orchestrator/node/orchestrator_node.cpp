@@ -222,12 +222,22 @@ void OrchestratorNode::on_standby_status(ActiveRun& run, const ComponentStatus& 
 
 void OrchestratorNode::try_start(ActiveRun& run, bool without_missing_standbys) {
   if (!run.watchdog.all_ready()) return;
-  // The plant checked its end of the grant path; this is the writer's end (a first grant written
-  // before the writer has matched the plant's reader would be lost).
-  if (grant_writer_.matched_readers() < 1) return;
+  // The components checked their ends of the paths; these are the orchestrator's (a first grant
+  // written before the writer has matched the plant's reader would be lost, and so would the first
+  // frames of a writer this node's reader has not matched yet).
+  int controllers = 1;
   for (const auto& [component, seen] : run.standbys) {
     const bool ready = seen.heard && seen.status.state() == COMPONENT_READY;
     if (!ready && !without_missing_standbys) return;
+    controllers += ready;
+  }
+  if (grant_writer_.matched_readers() < 1 || truth_reader_->matched_writers() < 1 ||
+      measurement_reader_->matched_writers() < 1 ||
+      command_reader_->matched_writers() < controllers) {
+    return;
+  }
+  for (const auto& [component, seen] : run.standbys) {
+    const bool ready = seen.heard && seen.status.state() == COMPONENT_READY;
     run.result.standbys[*controller_of_component(component)] =
         ready ? "shadowing" : "not ready: left out, its swaps dropped";
   }

@@ -91,6 +91,7 @@ dds::TransitionResult PlantComponent::configure(const dds::RunKey&, const RunFac
   run.steps = facts.steps;
   run.period = facts.period;
   run.schedule = facts.swaps;
+  run.input_writers = 1 + static_cast<int>(facts.standby_controllers.size());
   const Eigen::VectorXd initial = run.runner->model().initial_command();
   run.applied.assign(initial.data(), initial.data() + initial.size());
   run.command.resize(run.applied.size());

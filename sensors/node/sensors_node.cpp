@@ -37,6 +37,7 @@ class SensorsComponent : public dds::ComponentBase<SensorsNode> {
     run.history = std::make_unique<TruthHistory>(facts.truth.size(),
                                                  run.emulator->history_needed(facts.period));
     run.period = facts.period;
+    run.output_readers = 2 + static_cast<int>(facts.standby_controllers.size());
     run.values.resize(facts.truth.size());
     run.stale.resize(facts.truth.size());
     run.sample_times.resize(facts.truth.size());
