@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "orchestrator/run_status.hpp"
+
 namespace indisim::analysis {
 namespace {
 
@@ -135,7 +137,7 @@ TraceVerdict classify_run(const std::filesystem::path& run_dir,
     throw std::runtime_error("cannot read " + summary_path.string() + ": " + error.what());
   }
   const std::string status = summary["status"] ? summary["status"].as<std::string>() : "";
-  if (status != "completed")
+  if (orchestrator::run_status_named(status) != orchestrator::RunStatus::completed)
     throw std::runtime_error(summary_path.string() + ": status '" + status +
                              "', a run that did not complete has no verdict");
   const bool crashed = summary["crashed"] && summary["crashed"].as<bool>();
