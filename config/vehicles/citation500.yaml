@@ -1,4 +1,4 @@
-# Cessna Citation 500, TU Delft DASMAT data set (default aero set of the Citation plant, issue 6).
+# Cessna Citation 500, TU Delft DASMAT data set (the default aero set of the Citation plant).
 # Source "DASMAT": repository kdally/fault-tolerant-flight-control-drl, commit
 # 8caa3a69393f9894fca6584df0f4cd482af8a0a1, folder envs/phlab/, as summarised in shared/reference MODELS.md
 # section 1. "Derived" values were computed from the DASMAT tables at 100 m/s, 6000 m (MODELS.md), not
