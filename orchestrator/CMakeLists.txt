@@ -26,6 +26,7 @@ target_link_libraries(indisim_analyze_command PUBLIC indisim_analysis CLI11::CLI
 target_compile_definitions(indisim_analyze_command PRIVATE INDISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(indisim
+  cli/batch_cluster_command.cpp
   cli/batch_command.cpp
   cli/keys_command.cpp
   cli/main.cpp

@@ -4,6 +4,9 @@ add_library(indisim_batch_core STATIC
   progress.cpp
   report.cpp
   result_store.cpp
+  shard.cpp
+  shard_merge.cpp
+  slurm_job.cpp
 )
 target_compile_definitions(indisim_batch_core PRIVATE
   INDISIM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_batch.py")

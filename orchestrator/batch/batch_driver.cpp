@@ -19,6 +19,7 @@
 #include "orchestrator/batch/progress.hpp"
 #include "orchestrator/batch/report.hpp"
 #include "orchestrator/batch/result_store.hpp"
+#include "orchestrator/batch/shard.hpp"
 #include "orchestrator/batch/worker_pool.hpp"
 #include "orchestrator/component_builders.hpp"
 #include "orchestrator/exit_codes.hpp"
@@ -65,12 +66,15 @@ std::shared_ptr<scenario::Scenario> resolve_run(const BatchSpec& spec, const Run
   return s;
 }
 
-// Every run's scenario, validated before anything starts; the first run's warnings are printed.
-Scenarios validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points) {
+// Every run's scenario of the shard, validated before anything starts; the first run's warnings
+// are printed.
+Scenarios validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points,
+                        const ShardSelection& shard) {
   Scenarios scenarios;
   for (const auto& point : points) {
+    if (!shard.contains(point.index)) continue;
     auto s = resolve_run(spec, point);
-    if (point.index == 0) {
+    if (point.index == shard.index) {
       for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
     }
     scenarios[point.index] = std::move(s);
@@ -252,9 +256,11 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
     return kExitUsage;
   }
   const BatchSpec spec = load_batch_file(request.batch_file);
-  const fs::path out_dir = request.out_dir.empty()
-                               ? fs::path("out") / fs::path(request.batch_file).stem()
-                               : fs::path(request.out_dir);
+  const fs::path batch_out = request.out_dir.empty()
+                                 ? fs::path("out") / fs::path(request.batch_file).stem()
+                                 : fs::path(request.out_dir);
+  const ShardSelection shard = parse_shard(request.shard);
+  const fs::path out_dir = shard_directory(batch_out, shard);
   if (ResultStore::exists(out_dir) && !request.resume) {
     std::cerr
         << "indisim: " << out_dir.string()
@@ -265,7 +271,13 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   std::vector<RunPoint> points;
   points.reserve(total);
   for (std::uint64_t index = 0; index < total; ++index) points.push_back(spec.point(index));
-  Scenarios scenarios = validate_runs(spec, points);
+  Scenarios scenarios = validate_runs(spec, points, shard);
+  if (request.slurm.enabled) {
+    return prepare_slurm_job(request.slurm, request.batch_file, total, batch_out, request.resume,
+                             {"--runs-per-lane", std::to_string(request.runs_per_lane),
+                              "--keep-traces", request.keep_traces},
+                             request.domain);
+  }
 
   std::unique_ptr<WorkerPool> pool;
   std::vector<WorkerPool::Worker> workers;
@@ -280,14 +292,22 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   }
 
   ResultStore store(out_dir);
+  const bool fresh = !store.meta("batch_file");
   if (!open_store(store, spec)) {
     std::cerr << "indisim: the result store in " << out_dir.string()
               << " belongs to another batch file\n";
     return kExitUsage;
   }
+  if (fresh) record_shard(store, shard, request.batch_file);
+  if (const auto mismatch = shard_mismatch(store, shard)) {
+    std::cerr << "indisim: the result store in " << out_dir.string()
+              << " is not this one: " << *mismatch << "\n";
+    return kExitUsage;
+  }
   const std::set<std::uint64_t> done_before = store.indices();
   std::deque<std::uint64_t> pending;
   for (const auto& point : points) {
+    if (!shard.contains(point.index)) continue;
     if (done_before.contains(point.index))
       scenarios.erase(point.index);
     else
@@ -305,7 +325,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   std::uint64_t done = done_before.size();
   std::uint64_t failed = 0;
   for (const auto& row : store.rows()) failed += row.status != RunStatus::completed;
-  ProgressLine progress(stdout, total, done);
+  ProgressLine progress(stdout, shard.run_count(total), done);
   bool stopped_early = false;
   if (!pending.empty()) {
     auto lanes = make_lanes(request, pool.get(), workers, pending.size(), out_dir / "logs");
@@ -320,10 +340,12 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
     std::cerr << "indisim: warning: " << warning << "\n";
   }
   std::printf("results in %s\n", (out_dir / "results.csv").string().c_str());
-  spdlog::info("batch ended: {} of {} runs have a row, {} failed", done, total, failed);
+  spdlog::info("batch ended: {} of {} runs have a row, {} failed", done, shard.run_count(total),
+               failed);
   spdlog::shutdown();
   if (interrupt_signal != 0) return kExitInterrupted;
-  return !stopped_early && store.indices().size() == total ? kExitCompleted : kExitFailed;
+  return !stopped_early && store.indices().size() == shard.run_count(total) ? kExitCompleted
+                                                                            : kExitFailed;
 }
 
 }  // namespace indisim::batch

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <string>
 
+#include "orchestrator/batch/slurm_job.hpp"
+
 namespace indisim::batch {
 
 struct BatchRequest {
@@ -18,6 +20,8 @@ struct BatchRequest {
   bool resume = false;
   std::string keep_traces = "failed";  // none | failed | all
   int domain = 0;
+  std::string shard;   // "I/N" (shard.hpp); empty: the whole batch
+  SlurmOptions slurm;  // enabled: write the job array script instead of running
 };
 
 /// Runs the batch; returns the exit status (orchestrator/exit_codes.hpp). Polls

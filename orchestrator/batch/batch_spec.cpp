@@ -75,7 +75,8 @@ Distribution parse_distribution(const YAML::Node& node, const std::string& path)
   return d;
 }
 
-// POSIX shell word: quoted only when it holds characters the shell would interpret.
+}  // namespace
+
 std::string shell_word(const std::string& word) {
   const bool plain =
       !word.empty() && word.find_first_not_of(
@@ -86,8 +87,6 @@ std::string shell_word(const std::string& word) {
   for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
-
-}  // namespace
 
 std::uint64_t run_seed(std::uint64_t batch_seed, std::uint64_t index) {
   return mix64(mix64(batch_seed) ^ index) >> 12;

@@ -86,6 +86,9 @@ BatchSpec load_batch_file(const std::filesystem::path& file);
 /// The same from text; relative `base` paths resolve against `directory`.
 BatchSpec parse_batch(const std::string& text, const std::filesystem::path& directory);
 
+/// `word` as one POSIX shell word: quoted only when it holds characters the shell would interpret.
+std::string shell_word(const std::string& word);
+
 /// The `indisim run` command line that repeats `point` alone (POSIX shell quoting where needed).
 std::string run_command_line(const BatchSpec& spec, const RunPoint& point);
 

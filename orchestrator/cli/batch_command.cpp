@@ -1,6 +1,9 @@
 // `indisim batch BATCH.yaml ...`: sweeps and Monte Carlo over lanes of processes, with a result
 // store that loses nothing (orchestrator/batch/batch_driver.hpp).
+#include <iostream>
+
 #include "orchestrator/batch/batch_driver.hpp"
+#include "orchestrator/cli/batch_cluster_command.hpp"
 #include "orchestrator/cli/commands.hpp"
 
 namespace indisim::cli {
@@ -8,9 +11,8 @@ namespace indisim::cli {
 void register_batch_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<batch::BatchRequest>();
   CLI::App* command = app.add_subcommand("batch", "run a sweep or Monte Carlo batch");
-  command->add_option("batch", options->batch_file, "batch YAML file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  // Not required: `indisim batch merge OUT` has none.
+  command->add_option("batch", options->batch_file, "batch YAML file")->check(CLI::ExistingFile);
   command->add_option("--out", options->out_dir, "output directory (default out/<batch name>)");
   command
       ->add_option("--lanes", options->lanes,
@@ -36,7 +38,15 @@ void register_batch_command(CLI::App& app, int& exit_code) {
                    "none | failed | all (into DIR/traces/<index>/)")
       ->check(CLI::IsMember({"none", "failed", "all"}));
   command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
-  command->callback([options, &exit_code] {
+  add_shard_options(*command, options->shard, options->slurm);
+  const CLI::App* merge = register_batch_merge_command(*command, exit_code);
+  command->callback([options, merge, &exit_code] {
+    if (merge->parsed()) return;
+    if (options->batch_file.empty()) {
+      std::cerr << "indisim: batch: give a batch file (or `indisim batch merge OUT`)\n";
+      exit_code = kExitUsage;
+      return;
+    }
     install_interrupt_handlers();
     exit_code = batch::execute_batch(*options, interrupt_signal);
   });
