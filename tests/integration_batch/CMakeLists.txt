@@ -6,3 +6,8 @@ indisim_add_test(NAME batch_integration_test LABEL integration SERIAL TIMEOUT 60
 indisim_add_test(NAME batch_multihost_test LABEL integration SERIAL TIMEOUT 600
   SOURCES multihost_test.cpp
   LIBS indisim_batch_core)
+# Shards of a batch and their merge: one fixture (a single-host batch and its three shards) shared
+# by every test.
+indisim_add_test(NAME batch_shard_test LABEL integration SERIAL ONE_PROCESS TIMEOUT 600
+  SOURCES shard_test.cpp
+  LIBS indisim_batch_core)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -57,6 +58,21 @@ inline std::map<std::string, Row> stable_rows(const fs::path& csv) {
     rows[row["run_id"]] = row;
   }
   return rows;
+}
+
+// Polls `condition` every 10 ms until it holds (true) or `timeout_s` passed (its last value).
+inline bool wait_until(const std::function<bool()>& condition, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return condition();
+}
+
+// A DDS domain of this test process alone: other tests' workers never answer its batches.
+inline int own_domain() {
+  return 100 + getpid() % 100;
 }
 
 inline std::size_t stored_rows(const fs::path& dir) {

@@ -28,15 +28,6 @@ std::string summary_field(const std::string& json, const std::string& key) {
   return value;
 }
 
-bool wait_until(const std::function<bool()>& condition, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return condition();
-}
-
 // 40 runs on 2 lanes give the rows of 1 lane (timing and build aside), and each row's stored
 // command, run alone with `indisim run`, gives the row's status, steps and scores exactly (shortest
 // round trip).

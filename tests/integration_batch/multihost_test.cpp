@@ -17,11 +17,6 @@ int shell(const std::string& command) {
   return std::system((command + " > /dev/null 2>&1").c_str());
 }
 
-// A DDS domain of this test process alone: other tests' workers never answer its batches.
-int own_domain() {
-  return 100 + getpid() % 100;
-}
-
 // A hub namespace (the batch host) and `workers` worker namespaces, worker k joined to the hub by a
 // veth pair on 10.213.k.0/24 (hub .1, worker .2). Names carry the pid; the destructor kills what
 // runs inside them and deletes them, also after a failed assertion.

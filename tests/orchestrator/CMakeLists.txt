@@ -2,6 +2,7 @@ indisim_add_test(NAME batch_unit_test LABEL unit
   SOURCES
     batch_spec_test.cpp
     result_store_test.cpp
+    shard_test.cpp
   LIBS indisim_batch_core)
 
 indisim_add_test(NAME trace_writer_test LABEL unit
