@@ -11,3 +11,8 @@ indisim_add_test(NAME batch_multihost_test LABEL integration SERIAL TIMEOUT 600
 indisim_add_test(NAME batch_shard_test LABEL integration SERIAL ONE_PROCESS TIMEOUT 600
   SOURCES shard_test.cpp
   LIBS indisim_batch_core)
+# A real single-node Slurm cluster (needs root and the Debian packages slurm-wlm and munge; skips
+# otherwise, saying why).
+indisim_add_test(NAME batch_slurm_test LABEL integration SERIAL TIMEOUT 600
+  SOURCES slurm_test.cpp
+  LIBS indisim_batch_core)
