@@ -22,6 +22,14 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
 }
 
+std::string shell_quote(const std::string& word) {
+  std::string out = "'";
+  for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream stream(text);
@@ -30,14 +38,6 @@ std::vector<std::string> split_lines(const std::string& text) {
   }
   return out;
 }
-
-std::string shell_quote(const std::string& word) {
-  std::string out = "'";
-  for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 MetricStats describe(const std::string& name, std::vector<double> values) {
   std::erase_if(values, [](double v) { return !std::isfinite(v); });

@@ -22,6 +22,9 @@ struct MetricStats {
   double mean = 0, std = 0, min = 0, p5 = 0, p50 = 0, p95 = 0, max = 0;
 };
 
+/// The non-empty lines of `text` (the list format of the store's meta "varied_keys", "sweep_keys").
+std::vector<std::string> split_lines(const std::string& text);
+
 /// Statistics of `values` (finite values only; count 0 when none).
 MetricStats describe(const std::string& name, std::vector<double> values);
 

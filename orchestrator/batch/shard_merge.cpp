@@ -11,6 +11,7 @@
 
 #include "common/random.hpp"
 #include "orchestrator/batch/batch_spec.hpp"
+#include "orchestrator/batch/report.hpp"
 #include "orchestrator/batch/result_store.hpp"
 #include "orchestrator/batch/shard.hpp"
 #include "orchestrator/batch/slurm_job.hpp"
@@ -87,15 +88,6 @@ bool same_result(const StoredRun& a, const StoredRun& b) {
          a.build == b.build && a.command == b.command;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream stream(text);
-  for (std::string line; std::getline(stream, line);) {
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
 std::string list_of(const std::vector<std::uint64_t>& values, std::size_t listed) {
   std::string out;
   for (std::size_t i = 0; i < values.size() && i < listed; ++i)
@@ -137,7 +129,7 @@ MergeOutcome merge_shards(const fs::path& out_dir) {
 
   const ResultStore source(first.directory);
   const auto run_count = std::stoull(source.meta("run_count").value_or("0"));
-  const auto varied_keys = lines_of(source.meta("varied_keys").value_or(""));
+  const auto varied_keys = split_lines(source.meta("varied_keys").value_or(""));
   std::optional<ResultStore> merged;
   std::map<std::uint64_t, StoredRun> existing;
   if (ResultStore::exists(out_dir)) {

@@ -71,6 +71,27 @@ inline int decode_status(int status) {
   return -1;
 }
 
+/// Starts `command` (its first word a path) as a child with stdin from /dev/null and stdout and
+/// stderr into the files given; returns its pid. Throws when it cannot start.
+inline pid_t spawn_logged(std::vector<std::string> command, const fs::path& stdout_file,
+                          const fs::path& stderr_file) {
+  std::vector<char*> argv;
+  for (auto& argument : command) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw std::runtime_error("cannot start " + command[0]);
+  return pid;
+}
+
 /// One `indisim ARGS...` child of this test, its stdout and stderr in files of `log_dir`.
 /// `launcher` non-empty: `LAUNCHER... indisim ARGS...` (its first word a path), e.g. to start it in
 /// a namespace of its own; the launcher must exec indisim in its own process, so pid() stays it.
@@ -79,22 +100,10 @@ class IndisimProcess {
   IndisimProcess(const std::vector<std::string>& arguments, const fs::path& log_dir,
                  const std::vector<std::string>& launcher = {})
       : stdout_file_(log_dir / "stdout.txt"), stderr_file_(log_dir / "stderr.txt") {
-    std::vector<std::string> storage = launcher;
-    storage.push_back(INDISIM_BINARY);
-    storage.insert(storage.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for (auto& argument : storage) argv.push_back(argument.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file_.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file_.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) throw std::runtime_error("cannot start " + storage[0]);
+    std::vector<std::string> command = launcher;
+    command.push_back(INDISIM_BINARY);
+    command.insert(command.end(), arguments.begin(), arguments.end());
+    pid_ = spawn_logged(command, stdout_file_, stderr_file_);
   }
   ~IndisimProcess() {
     if (running()) {

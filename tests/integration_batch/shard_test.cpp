@@ -38,6 +38,12 @@ class BatchShards : public ::testing::Test {
     options.insert(options.end(), {"--shard", std::to_string(shard) + "/" + std::to_string(count)});
     return run_batch(file, out, options, out.string() + "_log" + std::to_string(shard));
   }
+  // Merges `out`, which must give the single-host rows (exit 0).
+  static void expect_merge_gives_the_reference(const fs::path& out) {
+    const auto merged = merge(out);
+    ASSERT_EQ(merged.exit_code, 0) << merged.standard_output << merged.standard_error;
+    EXPECT_EQ(stable_rows(out / "results.csv"), reference_);
+  }
   static Completed merge(const fs::path& out) {
     const fs::path log = out.string() + "_merge_log";
     fs::create_directories(log);
@@ -116,9 +122,7 @@ TEST_F(BatchShards, TwoShardsAtOnceOnOneDomainDoNotMixSamples) {
   EXPECT_TRUE(shards[0]->running() && shards[1]->running())
       << "one shard ended before the other stored a row";
   for (auto& shard : shards) EXPECT_EQ(shard->wait(300), 0) << shard->standard_error();
-  const auto merged = merge(out);
-  ASSERT_EQ(merged.exit_code, 0) << merged.standard_output << merged.standard_error;
-  EXPECT_EQ(stable_rows(out / "results.csv"), reference_);
+  expect_merge_gives_the_reference(out);
 }
 
 // A shard killed (SIGKILL) after a few rows resumes with --resume to the single-host rows of its
@@ -151,9 +155,7 @@ TEST_F(BatchShards, KilledShardResumesToTheRowsOfOneHost) {
   }
   copy_shard(0, out);
   copy_shard(2, out);
-  const auto merged = merge(out);
-  ASSERT_EQ(merged.exit_code, 0) << merged.standard_output << merged.standard_error;
-  EXPECT_EQ(stable_rows(out / "results.csv"), reference_);
+  expect_merge_gives_the_reference(out);
 }
 
 // Without shard 1 the merge stores the other 20 rows, names shard 1 with its ten indices and the
@@ -174,9 +176,7 @@ TEST_F(BatchShards, MergeWithAMissingShardListsItsRunsAndExits1) {
       << partial.standard_output;
   EXPECT_EQ(stable_rows(out / "results.csv").size(), 20u);
   copy_shard(1, out);
-  const auto complete = merge(out);
-  ASSERT_EQ(complete.exit_code, 0) << complete.standard_output << complete.standard_error;
-  EXPECT_EQ(stable_rows(out / "results.csv"), reference_);
+  expect_merge_gives_the_reference(out);
 }
 
 // A shard of another batch file (another seed) among the fixture's shards refuses the merge with

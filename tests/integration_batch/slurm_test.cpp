@@ -36,24 +36,12 @@ std::string find_program(const std::string& name) {
   return {};
 }
 
-// A daemon in the foreground as a child of the test, its output in `log`; SIGTERM, then SIGKILL
-// after 10 s, on destruction.
+// A daemon in the foreground as a child of the test, its output in `log`.out and `log`.err;
+// SIGTERM, then SIGKILL after 10 s, on destruction.
 class Daemon {
  public:
-  Daemon(const std::vector<std::string>& arguments, const fs::path& log) {
-    std::vector<std::string> storage = arguments;
-    std::vector<char*> argv;
-    for (auto& argument : storage) argv.push_back(argument.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-  }
+  Daemon(const std::vector<std::string>& command, const fs::path& log)
+      : pid_(spawn_logged(command, log.string() + ".out", log.string() + ".err")) {}
   ~Daemon() {
     if (pid_ <= 0) return;
     kill(pid_, SIGTERM);
@@ -125,14 +113,14 @@ class SingleNodeCluster {
             programs_["munged"], "-F", "-f", "--socket=" + d + "/munge.socket",
             "--key-file=" + d + "/munge.key", "--log-file=" + d + "/log/munged.log",
             "--pid-file=" + d + "/munged.pid", "--seed-file=" + d + "/munged.seed"},
-        dir_ / "log" / "munged.out");
+        dir_ / "log" / "munged");
     wait_until([&] { return fs::exists(dir_ / "munge.socket"); }, 10);
     slurmctld_ = std::make_unique<Daemon>(
         std::vector<std::string>{programs_["slurmctld"], "-D", "-c", "-f", d + "/slurm.conf"},
-        dir_ / "log" / "slurmctld.out");
+        dir_ / "log" / "slurmctld");
     slurmd_ = std::make_unique<Daemon>(
         std::vector<std::string>{programs_["slurmd"], "-D", "-c", "-f", d + "/slurm.conf"},
-        dir_ / "log" / "slurmd.out");
+        dir_ / "log" / "slurmd");
   }
   ~SingleNodeCluster() {
     if (slurmctld_) {
@@ -161,7 +149,8 @@ class SingleNodeCluster {
   }
   std::string logs() const {
     std::string out;
-    for (const char* name : {"munged.out", "slurmctld.log", "slurmd.log"})
+    for (const char* name :
+         {"munged.err", "slurmctld.err", "slurmctld.log", "slurmd.err", "slurmd.log"})
       out += std::string("--- ") + name + "\n" + read_text(dir_ / "log" / name);
     return out;
   }
