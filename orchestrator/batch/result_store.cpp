@@ -145,7 +145,8 @@ std::set<std::uint64_t> ResultStore::indices() const {
 }
 
 void ResultStore::insert(const StoredRun& run) {
-  execute("BEGIN IMMEDIATE");
+  // A savepoint: its own transaction, or part of insert_all's.
+  execute("SAVEPOINT insert_run");
   try {
     const auto id = static_cast<std::int64_t>(run.run_id);
     Statement row(db_,
@@ -180,6 +181,18 @@ void ResultStore::insert(const StoredRun& run) {
                  run.metrics);
     insert_pairs("INSERT INTO run_diagnostics(run_id, position, name, value) VALUES(?, ?, ?, ?)",
                  run.diagnostics);
+  } catch (...) {
+    execute("ROLLBACK TO insert_run");
+    execute("RELEASE insert_run");
+    throw;
+  }
+  execute("RELEASE insert_run");
+}
+
+void ResultStore::insert_all(const std::vector<StoredRun>& runs) {
+  execute("BEGIN IMMEDIATE");
+  try {
+    for (const auto& run : runs) insert(run);
   } catch (...) {
     execute("ROLLBACK");
     throw;

@@ -63,6 +63,9 @@ class ResultStore {
   std::set<std::uint64_t> indices() const;
   /// Commits one row durably. Throws when the run index already has a row.
   void insert(const StoredRun& run);
+  /// Commits `runs` in one durable transaction, all or none (a merge of many rows pays one sync,
+  /// not one per row). Throws when a run index already has a row.
+  void insert_all(const std::vector<StoredRun>& runs);
   /// Every row, by run index.
   std::vector<StoredRun> rows() const;
 

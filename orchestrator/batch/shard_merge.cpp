@@ -160,12 +160,12 @@ MergeOutcome merge_shards(const fs::path& out_dir) {
     throw MergeRefused(message + "; rerun the shards of the other builds with one build");
   }
 
-  std::vector<const StoredRun*> to_add;
+  std::vector<StoredRun> to_add;
   for (const auto& shard : shards) {
     for (const auto& row : shard.rows) {
       const auto found = existing.find(row.run_id);
       if (found == existing.end()) {
-        to_add.push_back(&row);
+        to_add.push_back(row);
       } else if (!same_result(found->second, row)) {
         throw MergeRefused("run " + std::to_string(row.run_id) + " has another result in shard " +
                            std::to_string(shard.index) + " than in " +
@@ -180,8 +180,8 @@ MergeOutcome merge_shards(const fs::path& out_dir) {
       merged->set_meta(key, source.meta(key).value_or(""));
   }
   std::sort(to_add.begin(), to_add.end(),
-            [](const StoredRun* a, const StoredRun* b) { return a->run_id < b->run_id; });
-  for (const auto* row : to_add) merged->insert(*row);
+            [](const StoredRun& a, const StoredRun& b) { return a.run_id < b.run_id; });
+  merged->insert_all(to_add);
   const auto rows = merged->rows();
   write_results_csv(rows, varied_keys, out_dir / "results.csv");
 

@@ -78,6 +78,20 @@ TEST_F(StoreDir, EachRunIsStoredExactlyOnce) {
 }
 
 // results.csv has the contract's columns in the contract's order and quotes fields with commas.
+// insert_all stores every row at once, or, when one index already has a row, none of them.
+TEST_F(StoreDir, InsertAllStoresEveryRowOrNone) {
+  ResultStore store(dir_);
+  store.insert(make_run(1, 0.5));
+  EXPECT_THROW(store.insert_all({make_run(0, 0.25), make_run(1, 0.5), make_run(2, 0.75)}),
+               std::runtime_error);
+  EXPECT_EQ(store.indices(), (std::set<std::uint64_t>{1}));
+  store.insert_all({make_run(0, 0.25), make_run(2, 0.75)});
+  EXPECT_EQ(store.indices(), (std::set<std::uint64_t>{0, 1, 2}));
+  const auto rows = store.rows();
+  EXPECT_EQ(rows[2].seed, make_run(2, 0.75).seed);
+  EXPECT_EQ(rows[2].diagnostics, make_run(2, 0.75).diagnostics);
+}
+
 TEST_F(StoreDir, CsvColumnsFollowTheContractOrder) {
   ResultStore store(dir_);
   store.insert(make_run(1, 0.25));
