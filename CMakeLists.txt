@@ -1,7 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
 project(indisim VERSION 0.1.0 LANGUAGES CXX C)
 
-# Reproducible numbers (DESIGN.md principle 1): no FMA contraction, no fast-math, no -march=native.
+# Reproducible numbers (the same build, scenario and seed give bit-identical results in every
+# deployment, docs/reference/README.md "Conventions"): no FMA contraction, no fast-math, no
+# -march=native.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -1,4 +1,4 @@
-# Benchmarks (never tests): `scripts/bench` runs them and prints the DESIGN.md ratios.
+# Benchmarks (never tests): `scripts/bench` runs them and prints the performance ratios it lists.
 add_executable(indisim_dds_ping_pong dds_ping_pong.cpp)
 target_link_libraries(indisim_dds_ping_pong PRIVATE indisim_idl fastrtps fastcdr Threads::Threads)
 

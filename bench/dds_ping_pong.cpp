@@ -1,4 +1,4 @@
-// The raw Fast DDS hop that DESIGN.md's lockstep target is measured against: two processes, one
+// The raw Fast DDS hop the lockstep target (scripts/bench) is measured against: two processes, one
 // TruthFrame of the demo's size bounced back and forth, RELIABLE, KEEP_LAST 1, synchronous
 // publication, default transports, the echo written from the reader listener (the cheapest delivery
 // path). Prints the median round trip and the raw hop (half of it) in microseconds.

@@ -1,6 +1,6 @@
-// The command path between controller and actuators (DESIGN.md "Sensor timing": delayed commands
-// switch at their own instants; the plant splits its integration interval there). Runs inside the
-// plant node.
+// The command path between controller and actuators (docs/reference/scenarios.md "sensors": delayed
+// commands switch at their own instants; the plant splits its integration interval there). Runs
+// inside the plant node.
 //
 // Inputs:  the command u_c computed at each control instant t_k (held from t_k on).
 // Outputs: the command delivered to the actuators at any t: per actuator a, the controller's

@@ -1,4 +1,4 @@
-// Typed, validated configuration reading (DESIGN.md "Configuration").
+// Typed, validated configuration reading (docs/reference/scenarios.md "Precedence and `--set`").
 //
 // Every component loads its parameter struct with one function that reads a ParamReader. Each read
 // names the key, its unit and its range; the reader checks type and range and throws ConfigError

@@ -1,4 +1,4 @@
-// Seeded, counter-based random streams (DESIGN.md: "Seeded per-signal random streams").
+// Seeded, counter-based random streams: one per signal and purpose, keyed by the run seed.
 //
 // A stream is identified by the run seed and a name ("sensors.q.noise"); draw n of a stream is a
 // pure function of (seed, name, n). Nothing depends on the order in which streams are used, on

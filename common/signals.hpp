@@ -1,7 +1,7 @@
-// The shared signal vocabulary (DESIGN.md "Signal names"): truth, measurement, reference and
-// command use one name per physical quantity. A SignalLayout is an ordered list of signals;
-// components resolve names to indices once, at configure time, never in the stepping loop. Which
-// names exist is the registered vehicles' business (vehicles/vehicle_catalogue.hpp).
+// The shared signal vocabulary (docs/reference/scenarios.md "Signal names"): truth, measurement,
+// reference and command use one name per physical quantity. A SignalLayout is an ordered list of
+// signals; components resolve names to indices once, at configure time, never in the stepping loop.
+// Which names exist is the registered vehicles' business (vehicles/vehicle_catalogue.hpp).
 #pragma once
 
 #include <cstddef>

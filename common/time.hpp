@@ -1,4 +1,4 @@
-// Simulation time: int64 nanoseconds everywhere (DESIGN.md principle 2).
+// Simulation time: int64 nanoseconds everywhere (docs/reference/README.md "Conventions").
 // Sample times such as 0.0192 s and delays such as 0.0397 s are exact in ns, and instants are
 // computed as n * period, never by accumulating floating-point steps.
 #pragma once

@@ -1,5 +1,6 @@
-// Exit status of `indisim` (DESIGN.md "CLI"): 0 completed (also when the vehicle crashed), 2 bad
-// configuration or usage (nothing was started), 1 a run that failed, 130 interrupted by SIGINT.
+// Exit status of `indisim` (docs/reference/cli.md "Exit status"): 0 completed (also when the
+// vehicle crashed), 2 bad configuration or usage (nothing was started), 1 a run that failed, 130
+// interrupted by SIGINT.
 #pragma once
 
 namespace indisim {

@@ -1,7 +1,7 @@
-// Trace rows from the frames the orchestrator overhears (DESIGN.md "trace.csv"): row k holds the
-// truth, the measurement and the reference at t_k and the command the controller in charge
-// computed at t_k; rows are scored and written in step order as soon as their three frames are
-// in, in whatever order those arrive.
+// Trace rows from the frames the orchestrator overhears (docs/reference/outputs.md "trace.csv"):
+// row k holds the truth, the measurement and the reference at t_k and the command the controller in
+// charge computed at t_k; rows are scored and written in step order as soon as their three frames
+// are in, in whatever order those arrive.
 //
 // Frames wait in a window of slots from the next row on; the grant lookahead bounds how far ahead
 // of the next row a frame can be. A frame outside the window, a second one for a step, or one whose

@@ -1,11 +1,12 @@
-// The result of one run: scoring (RMS tracking errors, DESIGN.md "summary.json") and its JSON form.
+// The result of one run: scoring (RMS tracking errors) and its JSON form
+// (docs/reference/outputs.md, "summary.json").
 //
 // rms.<sig> = sqrt(mean over the rows flown of (ref − truth)²) for every signal with a reference;
 // rms.total = sum of rms over the scenario's score signals (score.signals, default: every
 // referenced signal; seed 000: phi + theta + beta in rad; the linear system: the sum over its
 // states); max_abs.<sig> = max over the rows flown of |truth| for every truth signal;
-// controller.<name>_<unit> = the final diagnostic outputs of the controller in charge (an addition
-// to DESIGN.md's "at least" fields, e.g. "controller": { "rate_lag_samples": 9 }); at_crash = the
+// controller.<name>_<unit> = the final diagnostic outputs of the controller in charge (e.g.
+// "controller": { "rate_lag_samples": 9 }); at_crash = the
 // truth of the row that crashed.
 #pragma once
 

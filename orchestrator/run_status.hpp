@@ -1,6 +1,6 @@
-// How a run ended (DESIGN.md "summary.json" status): completed (also when the vehicle crashed:
-// that is a result) or failed (a component died or hung, a timeout, an integrator error while the
-// state was finite and inside its envelope).
+// How a run ended (docs/reference/outputs.md "summary.json", status): completed (also when the
+// vehicle crashed: that is a result) or failed (a component died or hung, a timeout, an integrator
+// error while the state was finite and inside its envelope).
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
-// The wall-clock watch over one run (DESIGN.md "Failure handling"). It hears the status of the
-// components every run has (plant, sensors, the main controller) and, when one of the scenario's
-// `timeouts` passes, names the culprit:
+// The wall-clock watch over one run (docs/ARCHITECTURE.md "Failure handling"). It hears the status
+// of the components every run has (plant, sensors, the main controller) and, when one of the
+// scenario's `timeouts` passes, names the culprit:
 //   ready_s      some component is not READY that long after the run was configured;
 //   heartbeat_s  a component is silent that long while the run goes on (the main controller only
 //                while it is in charge: a silent standby is only left out);

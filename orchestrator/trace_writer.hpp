@@ -1,8 +1,8 @@
-// trace.csv (DESIGN.md contract): row k holds the truth, measurement and reference at t_k and the
-// command computed at t_k and held on [t_k, t_k+1). Column `t` is printed exactly from ns with 9
-// decimals; then <sig> (truth), <sig>_ref, <sig>_meas, <sig>_stale, <act>_cmd, each with its unit
-// appended where it has one. Doubles in shortest round-trip form. Rows are streamed: memory does
-// not grow with the run.
+// trace.csv (docs/reference/outputs.md): row k holds the truth, measurement and reference at t_k
+// and the command computed at t_k and held on [t_k, t_k+1). Column `t` is printed exactly from ns
+// with 9 decimals; then <sig> (truth), <sig>_ref, <sig>_meas, <sig>_stale, <act>_cmd, each with its
+// unit appended where it has one. Doubles in shortest round-trip form. Rows are streamed: memory
+// does not grow with the run.
 //
 // Formatting a row (about 70 doubles in shortest form) costs more than a Citation control step's
 // integration, so it runs on a thread of its own: write_row copies the values into a block, full

@@ -13,7 +13,7 @@ namespace {
 using std::numbers::pi;
 
 // Intensity of the white noise driving the forming filters: π, the one-sided unit spectrum in rad/s
-// that the √(1/π) in MIL-F-8785C's gains assumes (MODELS.md section 5). With it var(u_g) = σ_u²
+// that the √(1/π) in MIL-F-8785C's gains assumes. With it var(u_g) = σ_u²
 // exactly.
 constexpr double kNoiseIntensity = pi;
 

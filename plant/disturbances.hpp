@@ -1,6 +1,6 @@
 // Disturbance inputs of the plant: wind in the earth frame (constant plus a time profile), Dryden
-// turbulence (MIL-F-8785C forming filters, shared/reference MODELS.md section 5) and injected body
-// forces and moments as time functions.
+// turbulence (MIL-F-8785C forming filters; JSBSim's FGWinds.cpp implements the same) and injected
+// body forces and moments as time functions.
 //
 // Inputs:  the run seed (turbulence streams "plant.turbulence.<axis>", axis u, v, w, p), the
 //          parameters below.
@@ -23,7 +23,7 @@
 //          a t not beyond the latest is a no-op. Memory stays bounded and, once the storage has
 //          grown to one interval, prepare_until does not allocate.
 //
-// Dryden forming filters (MODELS.md section 5; V nominal true airspeed, b span, s Laplace):
+// Dryden forming filters (MIL-F-8785C; V nominal true airspeed, b span, s Laplace):
 //   H_u = σ_u·√(2L_u/(πV)) / (1 + (L_u/V)s)
 //   H_v = σ_v·√(L_v/(πV))·(1 + √3(L_v/V)s) / (1 + (L_v/V)s)²,
 //   H_w likewise with σ_w, L_w

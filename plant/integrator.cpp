@@ -213,7 +213,8 @@ void Integrator::hold_command(std::span<const double> command) {
 std::optional<std::string> Integrator::advance(Nanoseconds t_out, Nanoseconds t_stop,
                                                Eigen::Ref<Eigen::VectorXd> x_out) {
   if (command_changed_) {
-    // The input jumped at t_ (DESIGN.md SUNDIALS facts).
+    // The input jumped at t_: only then is the solver re-initialised (CVodeReInit), so smooth
+    // stretches keep its step-size history.
     solver_->start(ns_to_seconds(t_));
     ++reinitialisations_;
     command_changed_ = false;

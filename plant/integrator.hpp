@@ -1,4 +1,4 @@
-// Integration of a PlantModel between switching instants (DESIGN.md "SUNDIALS 6.4").
+// Integration of a PlantModel between switching instants (SUNDIALS 6.4: CVODE, ARKODE).
 //
 // The command is held constant inside each call (zero-order hold). The solver stops exactly at the
 // interval end (stop time) and is restarted only when the held command changed, i.e. when the input

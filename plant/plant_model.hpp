@@ -27,8 +27,8 @@ class PlantModel {
  public:
   virtual ~PlantModel() = default;
 
-  /// The actuator commands this model takes, in order (names from DESIGN.md: u, delta_e, omega1
-  /// ...).
+  /// The actuator commands this model takes, in order (names from the shared vocabulary,
+  /// docs/reference/scenarios.md "Signal names": u, delta_e, omega1 ...).
   virtual const SignalLayout& actuators() const = 0;
   /// The truth signals `outputs` produces, in order.
   virtual const SignalLayout& truth_signals() const = 0;

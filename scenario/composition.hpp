@@ -1,4 +1,4 @@
-// Scenario files: composition and overrides (DESIGN.md "Configuration").
+// Scenario files: composition and overrides (docs/reference/scenarios.md).
 //
 // A scenario is one YAML file in config/scenarios/, composed from reusable parts:
 //   include: [../vehicles/citation500.yaml, ...]  merged first, in order (paths relative to the

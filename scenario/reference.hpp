@@ -1,6 +1,6 @@
-// Reference signals: pure functions of the scenario's `reference` block and time (DESIGN.md
-// "Configuration"). The controller node evaluates them itself and the orchestrator evaluates the
-// same code for scoring, so neither waits on the other.
+// Reference signals: pure functions of the scenario's `reference` block and time
+// (docs/reference/scenarios.md "reference"). The controller node evaluates them itself and the
+// orchestrator evaluates the same code for scoring, so neither waits on the other.
 //
 // Block `reference`, in one of two forms:
 //   single signal: reference: { signal: x, type: step, t_step_s: 0, value: 1 }

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Figures and tables of the seed 000 study from the results of scripts/study_seed000.py.
 
-Reads OUT/seed000_*/results.csv (the DESIGN.md results.csv `indisim batch` writes for each batch
-file) and, for Fig. 9, the run_diagnostics table of OUT/seed000_delay_maps_asdf/results.sqlite (each
-run's final controller diagnostic outputs, summary.json "controller"), and writes
+Reads OUT/seed000_*/results.csv (the results.csv `indisim batch` writes for each batch file,
+docs/reference/batches.md) and, for Fig. 9, the run_diagnostics table of
+OUT/seed000_delay_maps_asdf/results.sqlite (each run's final controller diagnostic outputs,
+summary.json "controller"), and writes
   docs/studies/seed000/fig7_pch_rwp.png      rms.total over actuator x rate delay, INDI with PCH and
                                              the PH-LAB phenomena (seed 000 Fig. 7)
   docs/studies/seed000/fig8_boundaries.png   the rms.total = 0.2 boundaries with/without PCH and

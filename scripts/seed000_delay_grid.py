@@ -5,7 +5,7 @@
 
 The grid is actuator-measurement delay (delta_a, delta_e, delta_r together) x angular-rate
 measurement delay (p, q, r together), each 0 to 250 ms in 25 ms steps (11 x 11). A batch `sweep`
-is a cartesian product of independent keys (DESIGN.md "Batches"), so the six delays that vary in
+is a cartesian product of independent keys (docs/reference/batches.md), so the six delays that vary in
 two groups are one sweep key, `sensors`, whose 121 values are written out here rather than by hand.
 Edit this script, not the YAML files, and run it again:
 

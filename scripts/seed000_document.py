@@ -8,7 +8,7 @@ import math
 
 import plot_seed000 as tables
 
-# The Citation at the trim (config/vehicles/citation500.yaml, MODELS.md section 1), for the one
+# The Citation at the trim (config/vehicles/citation500.yaml, the derived DASMAT trim), for the one
 # analytical bound the document states (the steady sideslip an n_y bias can cause).
 MASS_KG, WING_AREA_M2, CY_BETA, G0 = 4500.0, 24.99, -0.75, 9.80665
 RHO_6000_M, TRIM_SPEED = 0.659692, 100.0  # kg/m^3 (ISA), m/s

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Runs the seed 000 real-world-phenomena study (config/studies/seed000_*.yaml) on the Citation.
 
-Each batch file is handed to `indisim batch FILE --out OUT/<file stem>` (DESIGN.md "Batches"), which
+Each batch file is handed to `indisim batch FILE --out OUT/<file stem>` (docs/reference/batches.md), which
 writes OUT/<stem>/results.csv and results.sqlite (with the controllers' final diagnostic outputs in
 its run_diagnostics table). A directory that already holds a result store is continued with
 `--resume`, so an interrupted study runs only the runs that have no row; a completed row is never

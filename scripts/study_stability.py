@@ -109,7 +109,7 @@ def crashed_flag(summary_path):
 
 
 def run_with_retry(command, attempts=3):
-    """A run that failed (exit status 1: a component hung or died, DESIGN.md "CLI") or was killed
+    """A run that failed (exit status 1: a component hung or died, docs/reference/cli.md) or was killed
     by a signal (`--mode inprocess` segfaults intermittently, see docs/studies/stability.md) says
     nothing about stability; it is repeated. Any other failure stops the study."""
     for attempt in range(attempts):
@@ -139,7 +139,7 @@ def simulate_run(indisim, cells, x_axis, y_axis, fixed, scratch):
 
 
 def simulate_batch(indisim, cells, x_axis, y_axis, fixed, scratch, trace_pattern):
-    """One `indisim batch` sweep (DESIGN.md "Batches"); run index = cell index (x slowest)."""
+    """One `indisim batch` sweep (docs/reference/batches.md); run index = cell index (x slowest)."""
     xs = sorted(set(c[0] for c in cells))
     ys = sorted(set(c[1] for c in cells))
     values = {x_axis: xs, y_axis: ys}

@@ -1,5 +1,6 @@
-// The sensor and data-bus emulator (DESIGN.md "Sensor timing"; seed 000 Table 2, seed 001 VIII.C,
-// seed 004 3.2.2). Specified like Drake's DiscreteTimeDelay: each sentence below is tested.
+// The sensor and data-bus emulator (docs/reference/scenarios.md "sensors"; seed 000 Table 2, seed
+// 001 VIII.C, seed 004 3.2.2). Specified like Drake's DiscreteTimeDelay: each sentence below is
+// tested.
 //
 // Inputs:  the truth history (TruthHistory) of every truth signal of the plant model.
 // Outputs: at each control instant t_k, per measured signal: the value, a stale flag, and the

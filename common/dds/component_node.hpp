@@ -18,8 +18,8 @@
 //                  emit() (which reports the run's progress), or fail()s the run (FAILED; the
 //                  run takes no further input). Component::drained() follows once every input
 //                  sample available was handled: it flush()es the output, so that the runs of a
-//                  session handled together leave in one sample (DESIGN.md, many runs per
-//                  message). A sample the writer refuses fails the runs it carries.
+//                  session handled together leave in one sample (docs/ARCHITECTURE.md, "Many
+//                  runs per message"). A sample the writer refuses fails the runs it carries.
 //   RUN_END        status DONE with the run's lockstep counters; the run's state is released.
 //   RUN_SHUTDOWN   a node started for one session stops serving (state() shut_down).
 // A node started for one session (options.session != 0) ignores the control samples of the

@@ -164,13 +164,13 @@ class Writer {
 };
 
 /// Collects the entries a node produces for the runs it advanced together, one sample per session,
-/// and writes them at flush(): the runs of a session travel in one sample per hop (DESIGN.md, many
-/// runs per message), so R runs per lane cost about the wake-ups and acknowledgements of one.
-/// `Batch` is an IDL type keyed by `session` with a sequence `entries` (TruthFrames,
-/// MeasurementFrames, ActuatorCommands). Entries are kept from flush to flush and handed out again,
-/// so a lane whose wave keeps its size allocates nothing per step: add() returns an entry that may
-/// still hold an earlier step's values, and the caller sets every field.
-/// Not thread-safe: the caller serialises the calls (its node's lock).
+/// and writes them at flush(): the runs of a session travel in one sample per hop
+/// (docs/ARCHITECTURE.md, "Many runs per message"), so R runs per lane cost about the wake-ups and
+/// acknowledgements of one. `Batch` is an IDL type keyed by `session` with a sequence `entries`
+/// (TruthFrames, MeasurementFrames, ActuatorCommands). Entries are kept from flush to flush and
+/// handed out again, so a lane whose wave keeps its size allocates nothing per step: add() returns
+/// an entry that may still hold an earlier step's values, and the caller sets every field. Not
+/// thread-safe: the caller serialises the calls (its node's lock).
 template <class Batch>
 class BatchWriter {
  public:

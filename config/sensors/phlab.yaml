@@ -1,7 +1,7 @@
 # Sensor profile "phlab": the PH-LAB Cessna Citation's real-world phenomena of seed 000, section V.A and
 # Table 2 ("PH-LAB Cessna Citation real-world phenomena characteristics"): bias = the mean of the
 # disturbances, noise_variance = their variance σ², transport delay and sampling time per feedback signal.
-# Units are the signals' (DESIGN.md "Signal names"): rad/s, m/s, rad, g.
+# Units are the signals' (docs/reference/scenarios.md "Signal names"): rad/s, m/s, rad, g.
 p: {bias: 3.0e-5, noise_variance: 4.0e-7, delay_s: 0.128, sample_time_s: 0.0192}            # seed 000 Table 2, p q r [rad/s]
 q: {bias: 3.0e-5, noise_variance: 4.0e-7, delay_s: 0.128, sample_time_s: 0.0192}            # seed 000 Table 2, p q r [rad/s]
 r: {bias: 3.0e-5, noise_variance: 4.0e-7, delay_s: 0.128, sample_time_s: 0.0192}            # seed 000 Table 2, p q r [rad/s]

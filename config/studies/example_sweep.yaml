@@ -1,5 +1,6 @@
-# Example batch (DESIGN.md "Batches"): seed 000's linear test system, a 3 x 2 sweep of the outer-loop gain
-# and the open-loop pole, with 4 Monte Carlo samples per point of the actuator bandwidth: 24 runs.
+# Example batch (docs/reference/batches.md): seed 000's linear test system, a 3 x 2 sweep of the
+# outer-loop gain and the open-loop pole, with 4 Monte Carlo samples per point of the actuator
+# bandwidth: 24 runs.
 #   indisim batch config/studies/example_sweep.yaml --out out/example_sweep
 base: ../scenarios/linear_siso.yaml
 seed: 1

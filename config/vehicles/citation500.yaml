@@ -1,8 +1,8 @@
 # Cessna Citation 500, TU Delft DASMAT data set (the default aero set of the Citation plant).
 # Source "DASMAT": repository kdally/fault-tolerant-flight-control-drl, commit
-# 8caa3a69393f9894fca6584df0f4cd482af8a0a1, folder envs/phlab/, as summarised in shared/reference MODELS.md
-# section 1. "Derived" values were computed from the DASMAT tables at 100 m/s, 6000 m (MODELS.md), not
-# printed there. Stability-derivative form: see vehicles/citation/citation_params.hpp.
+# 8caa3a69393f9894fca6584df0f4cd482af8a0a1, folder envs/phlab/ (later deleted there, hence the commit).
+# "Derived" values were computed from the DASMAT tables at 100 m/s, 6000 m, not printed there.
+# Stability-derivative form: see vehicles/citation/citation_params.hpp.
 plant:
   model: citation
   aero_set: citation500
@@ -17,20 +17,20 @@ plant:
     Izz_kgm2: 31974.8       # DASMAT
     Ixz_kgm2: 1930.1        # DASMAT; tensor [Ixx 0 -Ixz; 0 Iyy 0; -Ixz 0 Izz], sign checked by test
   aero:
-    # Reference point of the derivatives: the derived DASMAT trim at 100 m/s, 6000 m (MODELS.md).
+    # Reference point of the derivatives: the derived DASMAT trim at 100 m/s, 6000 m.
     alpha0_rad: 0.07504     # derived trim alpha
     delta_e0_rad: -0.04099  # derived trim elevator
     CL0: 0.5325             # derived, CL at the reference point
     CL_alpha: 5.50          # derived
-    CL_alpha_dot: 0         # derived (MODELS.md: CL_alpha_dot = 0)
+    CL_alpha_dot: 0         # derived from DASMAT
     CL_q: 5.42              # derived, per q c / V
     CL_delta_e: 0.58        # derived
     CD0: 0.0385             # derived, CD at the reference point
     CD_alpha: 0.341         # derived
     CD_delta_e: 0.030       # derived
-    Cm0: 0                  # MODELS.md "Cm0 such that trim holds": thrust acts through the c.g., q = 0
+    Cm0: 0                  # such that trim holds at the reference point: thrust through the c.g., q = 0
     Cm_alpha: -0.884        # derived
-    Cm_alpha_dot: 0         # derived (MODELS.md: Cm_alpha_dot = 0)
+    Cm_alpha_dot: 0         # derived from DASMAT
     Cm_q: -10.21            # derived, per q c / V
     Cm_delta_e: -1.435      # derived
     CY_beta: -0.75          # derived
@@ -50,8 +50,8 @@ plant:
     Cn_delta_r: -0.102      # derived
   actuators:
     bandwidth_rad_s: 13     # seed 000 section III: value typical of the PH-LAB actuators
-    # Position limits: DASMAT (MODELS.md). Rate limits: our choice, 40 deg/s on all three surfaces.
-    # Neither seed 000, MODELS.md nor the DASMAT summary gives one; 40 deg/s is of the order of servo-driven
+    # Position limits: DASMAT. Rate limits: our choice, 40 deg/s on all three surfaces.
+    # Neither seed 000 nor the DASMAT data gives one; 40 deg/s is of the order of servo-driven
     # transport-aircraft surfaces. It binds in seed 000's 10 deg 3211 maneuvers (any command more than
     # 3 deg from the surface moves it at the limit), so config/scenarios/citation_3211.yaml, the seed 000
     # study, sets 1000 deg/s, which never binds (docs/studies/seed000.md).
@@ -59,13 +59,13 @@ plant:
     delta_e: {min_deg: -20, max_deg: 15, rate_deg_s: 40}
     delta_r: {min_deg: -22, max_deg: 22, rate_deg_s: 40}
   thrust:
-    time_constant_s: 0.5    # MODELS.md: JT15D fan spool dN1/dt = 2 (N1_demand - N1)
+    time_constant_s: 0.5    # DASMAT JT15D fan spool dN1/dt = 2 (N1_demand - N1)
     min_N: 0                # idle taken as zero net thrust
     max_N: 19570            # 2 x 2200 lbf sea-level static (JT15D-1); no altitude lapse modelled
     # Airspeed-hold PI on thrust (our tuning): kp / m = 0.5 1/s speed-loop bandwidth, PI zero at 0.2 rad/s.
     speed_kp_N_per_m_s: 2250
     speed_ki_N_per_m: 450
-  atmosphere:               # ISA troposphere (MODELS.md section 1)
+  atmosphere:               # ISA troposphere (the DASMAT constants)
     rho0_kg_m3: 1.225
     T0_K: 288.15
     lapse_K_m: -0.0065

@@ -1,6 +1,6 @@
 # Cessna Citation II (model 550), the TU Delft PH-LAB flown in seed 000 (plant.aero_set: citation_phlab).
 # Source "Cit_par": the TU Delft AE3212 linear-model template, repository dlukens/SVVB03, file Cit_par.py
-# (flight-test derivatives, shared/reference MODELS.md section 1). Cit_par gives body-fixed
+# (flight-test derivatives). Cit_par gives body-fixed
 # stability-axis force derivatives CX_*, CZ_* about an unstated flight-test condition; the plant uses
 # lift/drag derivatives (vehicles/citation/citation_params.hpp), converted at the reference point by
 #   CL_x = -CZ_x (x = q, alpha_dot, delta_e),   CL_alpha = -CZ_alpha - CD0,   CD_delta_e = -CX_delta_e
@@ -36,10 +36,10 @@ plant:
                             # e = 0.8 (Cit_par leaves e blank; CL0 - CX_alpha would need its unstated CL)
     CD_delta_e: 0.03728     # Cit_par: -CX_delta_e
     Cm0: 0                  # trim holds at the reference point (thrust through the c.g.)
-    Cm_alpha: -0.5626       # Cit_par flight-test value (MODELS.md)
+    Cm_alpha: -0.5626       # Cit_par flight-test value
     Cm_alpha_dot: 0.17800   # Cit_par (positive as printed there)
     Cm_q: -8.79415          # Cit_par
-    Cm_delta_e: -1.1642     # Cit_par flight-test value (MODELS.md)
+    Cm_delta_e: -1.1642     # Cit_par flight-test value
     CY_beta: -0.7500        # Cit_par
     CY_p: -0.0304           # Cit_par
     CY_r: 0.8495            # Cit_par
@@ -57,18 +57,18 @@ plant:
     Cn_delta_r: -0.0939     # Cit_par
   actuators:
     bandwidth_rad_s: 13     # seed 000 section III (PH-LAB)
-    # Position limits: DASMAT (MODELS.md; the Citation 500 and II share the control system layout).
+    # Position limits: DASMAT (the Citation 500 and II share the control system layout).
     # Rate limits: our choice, as in citation500.yaml.
     delta_a: {min_deg: -37, max_deg: 37, rate_deg_s: 40}
     delta_e: {min_deg: -20, max_deg: 15, rate_deg_s: 40}
     delta_r: {min_deg: -22, max_deg: 22, rate_deg_s: 40}
   thrust:
-    time_constant_s: 0.5    # MODELS.md (JT15D spool); the Citation II has JT15D-4 engines
+    time_constant_s: 0.5    # DASMAT (JT15D spool); the Citation II has JT15D-4 engines
     min_N: 0
     max_N: 19570            # kept equal to the Citation 500 value (the JT15D-4 is rated 2500 lbf each)
     speed_kp_N_per_m_s: 2250
     speed_ki_N_per_m: 450
-  atmosphere:               # ISA troposphere (MODELS.md section 1; Cit_par uses the same constants)
+  atmosphere:               # ISA troposphere (DASMAT's constants; Cit_par uses the same)
     rho0_kg_m3: 1.225
     T0_K: 288.15
     lapse_K_m: -0.0065

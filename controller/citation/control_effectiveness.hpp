@@ -6,7 +6,7 @@
 // Inputs: air density rho (kg/m^3) and airspeed V (m/s), the measured values at the instant.
 // Output: G (rad/s^2 per rad), rows p q r, columns delta_a delta_e delta_r.
 // Parameters: the CitationParams (I from inertia_matrix(), S, b, c, the control derivatives) and
-//   the mismatch scale s per axis (controller.G_hat_scale; DESIGN.md: seed 000's gamma is 1/s).
+//   the mismatch scale s per axis (controller.G_hat_scale; seed 000's gamma is 1/s).
 // The constant part diag(s) I^-1 S M / 2 is computed once; at() costs one scalar product.
 //
 // Also here, for every Citation controller that reads the on-board model: the slow mismatch ramp

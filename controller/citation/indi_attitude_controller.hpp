@@ -61,7 +61,7 @@ enum class SyncMode { none, fixed, asdf };
 /// inner LC is PI with the reference-model gains (the controller without PCH uses the RM gains as
 /// LC gains).
 struct IndiAttitudeParams {
-  Eigen::Vector3d G_hat_scale = Eigen::Vector3d::Ones();  // per axis p q r (DESIGN.md)
+  Eigen::Vector3d G_hat_scale = Eigen::Vector3d::Ones();  // per axis p q r
   double altitude = 6000;               // m, density altitude of eq. (18) (seed 000: 6000 m)
   bool use_measured_altitude = false;   // rho from the measured altitude -Z instead
   double min_airspeed = 30;             // m/s, floor on the measured V in eq. (18) (G ~ V^2)

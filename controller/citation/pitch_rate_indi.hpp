@@ -47,7 +47,7 @@ namespace indisim::controller::citation {
 
 struct PitchRateIndiParams {
   double K_p = 10;                                        // 1/s, seed 003 section V (K_p = 10 I)
-  Eigen::Vector3d G_hat_scale = Eigen::Vector3d::Ones();  // per axis p q r (DESIGN.md)
+  Eigen::Vector3d G_hat_scale = Eigen::Vector3d::Ones();  // per axis p q r
   ScaleRamp G_hat_scale_ramp;                             // constant 1 unless configured
   double altitude = 6000;                                 // m, density altitude of eq. (18)
   double min_airspeed = 30;                               // m/s, floor on the measured V

@@ -9,7 +9,8 @@
 // until t_k+1. Options (the four variants of seed 000 Fig. 3):
 //   actuator_unit_delay   u_0 = u(t_k−1) instead of u(t_k) (the dashed unit delay of Fig. 1);
 //   derivative_unit_delay ẋ_0 = (x(t_k−1) − x(t_k−2))/T instead of (x(t_k) − x(t_k−1))/T.
-// At k = 0 the controller takes x(t_−1) = x(t_0) and u(t_−1) = u(t_0) (DESIGN.md trace contract).
+// At k = 0 the controller takes x(t_−1) = x(t_0) and u(t_−1) = u(t_0) (docs/reference/scenarios.md
+// "controller").
 //
 // Inputs:     measured x ("x" or "x1".."xn": the states, vehicles/linear/linear_params.hpp),
 //             measured actuator positions u ("u" or "u1".."um"), references for the states (a

@@ -1,4 +1,4 @@
-// One batch from start to end (`indisim batch`, DESIGN.md "Batches"): validates every run's
+// One batch from start to end (`indisim batch`, docs/reference/batches.md): validates every run's
 // configuration before anything starts, finds the workers asked for, runs the runs still missing
 // from the result store over local and remote lanes, and writes results.csv and the report.
 #pragma once

@@ -1,4 +1,4 @@
-// Batch files (DESIGN.md "Batches"): what a batch runs, in which order, with which seeds.
+// Batch files (docs/reference/batches.md): what a batch runs, in which order, with which seeds.
 //
 //   base: ../scenarios/linear_siso.yaml   scenario file, relative to the batch file (or absolute)
 //   seed: 1                               batch seed, integer >= 0 (default 1)

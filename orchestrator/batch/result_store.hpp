@@ -1,5 +1,5 @@
-// The batch result store DIR/results.sqlite (DESIGN.md "Batches"): one row per run, written once as
-// the run finishes and never rewritten.
+// The batch result store DIR/results.sqlite (docs/reference/batches.md): one row per run, written
+// once as the run finishes and never rewritten.
 //
 // SQLite in WAL mode with synchronous=FULL: a row whose insert returned survives a crash of this
 // process or of the machine. Each row is one transaction over three tables:
@@ -74,9 +74,10 @@ class ResultStore {
   sqlite3* db_ = nullptr;
 };
 
-/// The CSV columns in DESIGN.md order: run_id, seed, status, reason, the varied keys, steps,
-/// crashed, rms.total, rms.<sig>..., max_abs.<sig>..., wall_time_s, startup_s, build, command.
-/// Metric columns are the union over the rows, in first-seen order within their group.
+/// The CSV columns in their documented order (docs/reference/batches.md): run_id, seed, status,
+/// reason, the varied keys, steps, crashed, rms.total, rms.<sig>..., max_abs.<sig>..., wall_time_s,
+/// startup_s, build, command. Metric columns are the union over the rows, in first-seen order
+/// within their group.
 std::vector<std::string> csv_columns(const std::vector<StoredRun>& rows,
                                      const std::vector<std::string>& varied_keys);
 /// Writes DIR/results.csv from the rows (RFC 4180 quoting; doubles in shortest round-trip form; an

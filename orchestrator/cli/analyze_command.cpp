@@ -26,7 +26,8 @@ extern char** environ;
 namespace indisim::analysis {
 namespace {
 
-/// A usage error: CLI11 prints it like its own errors, and app.exit() returns 2 (DESIGN.md "CLI").
+/// A usage error: CLI11 prints it like its own errors, and app.exit() returns 2 (exit status of bad
+/// usage, docs/reference/cli.md).
 class UsageError : public CLI::ParseError {
  public:
   explicit UsageError(std::string message)

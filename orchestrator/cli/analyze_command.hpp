@@ -1,4 +1,4 @@
-// `indisim analyze ...`: the stability tools on the command line (DESIGN.md "CLI").
+// `indisim analyze ...`: the stability tools on the command line (docs/reference/cli.md).
 //
 //   indisim analyze closed-loop [--set KEY=VALUE]... [--variant V]
 //       One configuration of seed 000's Fig. 1 loop: spectral radius, verdict, eigenvalues; for

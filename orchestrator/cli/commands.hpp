@@ -1,5 +1,5 @@
-// Subcommands of the one `indisim` executable (DESIGN.md "CLI"). Each parses its options, hands
-// them to its driver, and stores the driver's exit status (exit_codes.hpp) in `exit_code`.
+// Subcommands of the one `indisim` executable (docs/reference/cli.md). Each parses its options,
+// hands them to its driver, and stores the driver's exit status (exit_codes.hpp) in `exit_code`.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// indisim: one executable for runs, batches, single nodes and tools (DESIGN.md "CLI").
+// indisim: one executable for runs, batches, single nodes and tools (docs/reference/cli.md).
 #include <spdlog/spdlog.h>
 
 #include <iostream>

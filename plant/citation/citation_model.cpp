@@ -21,8 +21,8 @@ namespace {
 
 using StateVector = Eigen::Matrix<double, kStateSize, 1>;
 
-// Order of the truth signals (DESIGN.md "Signal names"), as vehicles::citation::truth_signals()
-// lists them.
+// Order of the truth signals (docs/reference/scenarios.md "Signal names"), as
+// vehicles::citation::truth_signals() lists them.
 // clang-format off
 enum TruthIndex : int {
   kTruthP = 0, kTruthQ, kTruthR, kTruthPhi, kTruthTheta, kTruthPsi, kTruthV, kTruthAlpha,
@@ -172,7 +172,7 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
   const double aileron = surfaces[0];
   const double rudder = surfaces[2];
 
-  // Coefficients without the alpha_dot terms (MODELS.md section 1; form in citation_params.hpp).
+  // Coefficients without the alpha_dot terms (DASMAT derivatives; form in citation_params.hpp).
   const double CL =
       aero.CL0 + aero.CL_alpha * d_alpha + aero.CL_q * q_hat + aero.CL_delta_e * d_elevator;
   const double CD = aero.CD0 + aero.CD_alpha * d_alpha + aero.CD_delta_e * d_elevator;

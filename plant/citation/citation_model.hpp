@@ -1,4 +1,5 @@
-// Cessna Citation nonlinear 6-DOF plant (seeds 000 and 003; MODELS.md section 1).
+// Cessna Citation nonlinear 6-DOF plant (seeds 000 and 003; data of the DASMAT Citation 500
+// tables).
 //
 // Inputs:
 //   command u_c = [delta_a, delta_e, delta_r] (rad): surface commands of the attitude controller;
@@ -6,7 +7,7 @@
 //   injected body forces (N) and moments (N m), all functions of time t (s). The initial state is
 //   trimmed relative to the air mass (trim.in_wind, default), or in still air so that the wind
 //   of t = 0 meets it as a step.
-// Outputs (truth_signals(), DESIGN.md "Signal names"):
+// Outputs (truth_signals(), docs/reference/scenarios.md "Signal names"):
 //   p q r (rad/s), phi theta psi (rad), V (m/s, air-relative), alpha beta (rad, air-relative),
 //   Ax Ay Az (m/s^2, specific force, body axes), ny (g), X Y Z (m, earth NED),
 //   Vx Vy Vz (m/s, earth NED, ground-relative), delta_a delta_e delta_r (rad, surface positions),

@@ -1,6 +1,6 @@
 // Longitudinal missile of seed 002 (Acquatella, van Ekeren & Chu, "PI(D) tuning for flight control
-// systems via INDI"), section 4, eq. (31); airframe of Kim, Kim & Song (2004) as listed in
-// shared/reference MODELS.md section 3.
+// systems via INDI"), section 4, eq. (31); airframe of Kim, Kim & Song (2004), the Reichert missile
+// geometry (config/vehicles/missile.yaml).
 //
 // Inputs:  command delta_e (rad): the fin deflection command u_c, held between switching instants.
 //          Disturbances (optional): the body z force (N) and the pitch moment (N m) are added to

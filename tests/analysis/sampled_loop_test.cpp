@@ -126,9 +126,9 @@ void rk4_period(const Derivatives& f, double T, double& x, double& u) {
 }
 
 // Integrates the plant with RK4 between control instants and applies the control law exactly as the
-// co-simulation does (DESIGN.md trace semantics; x(t_-1) = x(t_0), u(t_-1) = u(t_0)); the state
-// sequence equals powers of the analysis matrix applied to the same initial state, for all eight
-// variants.
+// co-simulation does (docs/reference/outputs.md "trace.csv"; x(t_-1) = x(t_0), u(t_-1) = u(t_0));
+// the state sequence equals powers of the analysis matrix applied to the same initial state, for
+// all eight variants.
 TEST(IndiLoop, MatrixReproducesTimeDomainSimulationOfTheControlLaw) {
   for (ActuatorModel actuator : {ActuatorModel::first_order, ActuatorModel::ideal}) {
     for (bool actuator_delay : {false, true}) {

@@ -1,7 +1,7 @@
-// Bad configuration (DESIGN.md "Configuration"): each kind of error is rejected with exit 2 before
-// anything starts (no summary, no trace, no component process), with a message naming the key path;
-// a scenario key the selected controller type does not use is only a warning. Also `indisim keys`
-// lists every key with its current value.
+// Bad configuration (docs/reference/scenarios.md "Precedence and `--set`"): each kind of error is
+// rejected with exit 2 before anything starts (no summary, no trace, no component process), with a
+// message naming the key path; a scenario key the selected controller type does not use is only a
+// warning. Also `indisim keys` lists every key with its current value.
 #include <gtest/gtest.h>
 
 #include "indisim_process.hpp"

@@ -1,5 +1,6 @@
-// Determinism (DESIGN.md principle 1): the same build, scenario and seed give byte-identical
-// trace.csv in processes mode, in inprocess mode, twice in a row, and when one component is slowed
+// Determinism (docs/reference/README.md "Conventions"): the same build, scenario and seed give
+// byte-identical trace.csv in processes mode, in inprocess mode, twice in a row, and when one
+// component is slowed
 // (--test-slow), so no wall clock or thread timing reaches a number. With the phlab sensor profile
 // (noise, bias, delays, sample times) this also proves the noise streams do not depend on the
 // deployment.

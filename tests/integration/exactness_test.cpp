@@ -1,8 +1,8 @@
 // Exactness: the seed 000 linear plant x' = F x + G u with actuator u' = K_u (u_c − u)
 // (or an ideal actuator u = u_c) under a command held on [t_k, t_k+1) has a closed-form solution:
 // the augmented state z = [x; u; u_c] (ideal: [x; u_c]) obeys z' = A z, so z(t_k+1) = exp(A T)
-// z(t_k). Row k's u_cmd is the command held on [t_k, t_k+1) (DESIGN.md "trace.csv"). Two checks,
-// both within 1e-7·max(1, |x|):
+// z(t_k). Row k's u_cmd is the command held on [t_k, t_k+1) (docs/reference/outputs.md). Two
+// checks, both within 1e-7·max(1, |x|):
 //  - every control period of the whole run: exp(A T) applied to row k's truth and command gives row
 //  k+1;
 //  - the whole trajectory from x(0) = u(0) = 0, propagated with the recorded commands, over the

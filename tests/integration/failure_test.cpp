@@ -1,4 +1,4 @@
-// Failure semantics (DESIGN.md "CLI" and "Isolation"): when a
+// Failure semantics (docs/reference/cli.md, exit status and `indisim run`): when a
 // component dies mid-run or never becomes ready, `indisim run` ends within 5 s (wall clock: that
 // bound is the contract) with exit 1, status failed and a reason naming the component; SIGINT gives
 // exit 130 after a clean shutdown. In every case no component process of the run is left and no new
@@ -152,8 +152,8 @@ TEST(Failure, InterruptEndsTheRunWithExit130AndLeavesNothing) {
   expect_clean_end(dir, children, shm_before);
 }
 
-// --pace 1 holds the run to real time and "changes no number" (DESIGN.md "CLI"): a paced 3 s run
-// completes with the same trace as the unpaced one.
+// --pace 1 holds the run to real time and "changes no number" (docs/reference/cli.md): a paced 3 s
+// run completes with the same trace as the unpaced one.
 TEST(Failure, PacedRunCompletesWithTheUnpacedTrace) {
   TempDir dir;
   const std::vector<std::string> common{"--set", "duration_s=3"};

@@ -1,4 +1,4 @@
-// The isolation check of summary.json "lockstep" (DESIGN.md "Isolation"): samples of another
+// The isolation check of summary.json "lockstep" (docs/reference/outputs.md): samples of another
 // invocation or of a run nobody serves that reach a component are counted as `foreign` and never
 // used. This test is such an intruder: a participant of its own in the run's partition writes one
 // frame of each step topic under another session id, and one truth frame of the run's own session

@@ -1,8 +1,8 @@
-// Lockstep integrity and crash semantics (DESIGN.md "summary.json"): every component sees
-// each step exactly once, in order, from its own run (the counters each component reports in
-// summary.json "lockstep"), in both modes and with two invocations running at once; an unstable
-// design ends early with crashed true, status completed and exit 0, its last trace row at the crash
-// instant.
+// Lockstep integrity and crash semantics (docs/reference/outputs.md "summary.json"): every
+// component sees each step exactly once, in order, from its own run (the counters each component
+// reports in summary.json "lockstep"), in both modes and with two invocations running at once; an
+// unstable design ends early with crashed true, status completed and exit 0, its last trace row at
+// the crash instant.
 #include <gtest/gtest.h>
 
 #include "indisim_process.hpp"
@@ -40,7 +40,7 @@ TEST(Lockstep, EveryComponentSeesEachStepOnceInOrderInBothModes) {
 }
 
 // Two invocations on the same DDS domain at the same time never mix samples: each gives the
-// counters and the trace it gives alone (isolation by session id, DESIGN.md "Isolation").
+// counters and the trace it gives alone (isolation by session id, docs/reference/environment.md).
 TEST(Lockstep, SimultaneousInvocationsDoNotMixSamples) {
   TempDir dir;
   const std::vector<std::string> a{"--set", "duration_s=2", "--set", "controller.K_x=7"};

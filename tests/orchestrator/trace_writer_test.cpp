@@ -1,5 +1,5 @@
-// trace.csv as the DESIGN.md contract fixes it, written through the formatter thread: every row in
-// order, every double round-tripping exactly, the stale flags between the measurements and the
+// trace.csv as docs/reference/outputs.md fixes it, written through the formatter thread: every row
+// in order, every double round-tripping exactly, the stale flags between the measurements and the
 // commands, whatever the number of rows relative to the writer's blocks and queue.
 #include "orchestrator/trace_writer.hpp"
 

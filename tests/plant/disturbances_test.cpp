@@ -1,6 +1,6 @@
 // Tests of plant/disturbances.hpp: Dryden statistics against the MIL-F-8785C forming filters
-// (MODELS.md section 5), purity in time, injected force and moment profiles, configuration errors,
-// no allocation.
+// (transfer functions of MIL-F-8785C), purity in time, injected force and moment profiles,
+// configuration errors, no allocation.
 #include "plant/disturbances.hpp"
 #include "tests/allocation_counter.hpp"
 
@@ -52,7 +52,7 @@ double integrate_to_infinity(const std::function<double(double)>& f, double scal
   return sum * h / 3;
 }
 
-// The forming filters of MODELS.md section 5, written directly as transfer functions of s = jω.
+// The MIL-F-8785C forming filters, written directly as transfer functions of s = jω.
 struct DrydenFilters {
   DrydenParams p;
   Complex h_u(double w) const {

@@ -1,4 +1,5 @@
-// The plant node steps the runs of a session as one wave (DESIGN.md, many runs per message): it
+// The plant node steps the runs of a session as one wave (docs/ARCHITECTURE.md, "Many runs per
+// message"): it
 // produces the next truth frame of every run of a session at once, in one truth_frames sample, as
 // soon as each run that may advance has its command, so R runs per lane cost one sample per hop.
 // The node runs in this process with the test's own writers and reader (no other component).

@@ -1,4 +1,5 @@
-// PlantRunner's verdict when the solver gives up (DESIGN.md "summary.json", "CLI" exit codes): a
+// PlantRunner's verdict when the solver gives up (docs/reference/outputs.md "summary.json" and the
+// exit status of docs/reference/cli.md): a
 // solver failure with the truth non-finite or outside the envelope is a crash (the run completes,
 // crashed), wherever inside the period it happens; only a failure with the truth finite and inside
 // the envelope is an error (the run fails).

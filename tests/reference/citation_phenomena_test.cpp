@@ -110,8 +110,9 @@ TEST(CitationPhenomena, AsdfIdentificationEndsWithinFewPeriodsOfTrueMismatch) {
   EXPECT_LE(error, 3.0 + 1.0);
 }
 
-// DESIGN.md principle 1 for the diagnostic outputs: the identified lag (and the score) of INDI+
-// with the PH-LAB phenomena are the same with every component in its own process as in one process.
+// Deployment changes no number, for the diagnostic outputs too: the identified lag (and the score)
+// of INDI+ with the PH-LAB phenomena are the same with every component in its own process as in one
+// process.
 TEST(CitationPhenomena, IdentifiedLagIsTheSameInProcessesAndInprocessMode) {
   const std::vector<std::string> phlab{"controller.type=indi_plus", "sensors.profile=phlab"};
   const auto inprocess = run_citation(phlab, "inprocess");

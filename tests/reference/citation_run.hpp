@@ -1,7 +1,6 @@
 // Support for the seed 000 reference tests: one `indisim run` of the Citation 3211 scenario (in
 // process unless asked otherwise) with --set overrides, and what the tests read back from its
-// outputs (summary.json, trace.csv and the resolved scenario.yaml, DESIGN.md "summary.json" and
-// "trace.csv").
+// outputs (summary.json, trace.csv and the resolved scenario.yaml, docs/reference/outputs.md).
 #pragma once
 
 #include <yaml-cpp/yaml.h>

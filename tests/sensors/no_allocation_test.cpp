@@ -1,5 +1,5 @@
 // The stepping functions of the sensors library do not allocate once their storage has grown to the
-// retention (STYLE.md: "the stepping loop neither throws nor allocates, and a test proves it").
+// retention: the stepping loop neither throws nor allocates, and this test proves it.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -9,7 +9,7 @@
 namespace indisim::vehicles {
 namespace {
 
-// MODELS.md section 1 derives q = 3298.5 Pa at 100 m/s and 6000 m, i.e. rho = 0.65970 kg/m^3; the
+// The derived DASMAT trim has q = 3298.5 Pa at 100 m/s and 6000 m, i.e. rho = 0.65970 kg/m^3; the
 // ISA tables give 1.2250 at sea level and 0.36391 kg/m^3 at 11000 m (tolerance: the 5 printed
 // digits).
 TEST(IsaAtmosphere, DensityMatchesStandardAtmosphereValues) {

@@ -81,7 +81,7 @@ struct CitationActuators {
   // `actuators.model: ideal`: each surface equals its command clipped to the travel, with no lag
   // and no rate limit (seed 003 Fig. 7, tau_a = 0); bandwidth and rate_deg_s are then unused.
   bool ideal = false;
-  // Position limits: DASMAT (MODELS.md section 1). Rate limits: 40 deg/s on all three surfaces, our
+  // Position limits: DASMAT. Rate limits: 40 deg/s on all three surfaces, our
   // choice (neither seed 000 nor DASMAT states one), see config/vehicles/citation500.yaml.
   // Signs: positive aileron rolls left (Cl_delta_a < 0), positive elevator (trailing edge down)
   // pitches down, positive rudder yaws left (Cn_delta_r < 0).
@@ -93,7 +93,7 @@ struct CitationActuators {
 /// Thrust along the body x axis through the centre of gravity, with a first-order lag and an
 /// airspeed-hold PI loop: demand = integrator + kp (V_ref - V), d integrator/dt = ki (V_ref - V).
 struct CitationThrust {
-  double time_constant = 0.5;  // s (MODELS.md: JT15D fan spool dN1/dt = 2 (N1_demand - N1))
+  double time_constant = 0.5;  // s (DASMAT: JT15D fan spool dN1/dt = 2 (N1_demand - N1))
   double min = 0;              // N
   double max = 19570;          // N, 2 x 2200 lbf sea-level static (JT15D-1)
   double speed_kp = 2250;      // N/(m/s)

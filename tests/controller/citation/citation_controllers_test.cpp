@@ -77,7 +77,7 @@ struct RotationModel {
   int rate_delay = 0;                              // samples
   int actuator_delay = 0;                          // samples
   Eigen::Vector3d rates = Eigen::Vector3d::Zero();
-  Eigen::Vector3d surfaces{0.0, -0.04099, 0.0};  // trim (MODELS.md)
+  Eigen::Vector3d surfaces{0.0, -0.04099, 0.0};  // trim (derived from DASMAT)
   double phi = 0, theta = 0.07504;
   std::vector<std::array<double, kMeasuredCount>> history;
 
@@ -323,7 +323,7 @@ TEST(CitationPid, TracksManeuversOnRotationModel) {
 }
 
 // Sideslip after 30 s of a controller of `type` (block `block`) holding wings level and the trim
-// pitch attitude on the linearised lateral-directional Citation (MODELS.md derivatives at 100 m/s,
+// pitch attitude on the linearised lateral-directional Citation (DASMAT derivatives at 100 m/s,
 // 6000 m, 13 rad/s actuators), from beta = 0.05 rad.
 double final_sideslip(const std::string& type, const std::string& block) {
   Fixture fixture;
@@ -332,7 +332,7 @@ double final_sideslip(const std::string& type, const std::string& block) {
   const auto& aero = params.aero;
   const double rho = isa_density(kAltitude), V = kAirspeed, g = 9.80665;
   const double qS = 0.5 * rho * V * V * params.geometry.wing_area, b = params.geometry.span;
-  const double theta0 = 0.07504, alpha0 = 0.07504;  // level trim: theta = alpha (MODELS.md)
+  const double theta0 = 0.07504, alpha0 = 0.07504;  // level trim: theta = alpha (DASMAT)
   const Eigen::Matrix2d inertia{{params.mass.Ixx, -params.mass.Ixz},
                                 {-params.mass.Ixz, params.mass.Izz}};
   double beta = 0.05, p = 0, r = 0, phi = 0, aileron = 0, rudder = 0;
@@ -492,8 +492,8 @@ TEST(CitationControllerFactory, MissingSignalIsNamed) {
   }
 }
 
-// step() and diagnostics() of every type perform no heap allocation (DESIGN.md: the stepping loop
-// does not allocate).
+// step() and diagnostics() of every type perform no heap allocation (the stepping loop does not
+// allocate).
 TEST(CitationControllerFactory, StepDoesNotAllocate) {
   Fixture fixture;
   for (const auto& type : kAttitudeTypes) {

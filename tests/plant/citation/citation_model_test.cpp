@@ -83,10 +83,10 @@ TEST_P(CitationSets, LevelFlightTrimResidualsBelowOneMillionth) {
   EXPECT_EQ(trim.state[kThrust], trim.thrust);
 }
 
-// MODELS.md derives the DASMAT trim alpha 0.07504 rad, delta_e -0.04099 rad, thrust 3182 N, printed
-// with 4 significant digits, from the same derivatives whose reference point it is. The tolerances
-// are that rounding propagated: CL0 = 0.5325 +- 5e-5 moves alpha by 9e-6 rad (and delta_e by
-// Cm_alpha / Cm_delta_e times that), CD0 = 0.0385 +- 5e-5 moves the thrust by 4 N.
+// The DASMAT trim derived for the vehicle file: alpha 0.07504 rad, delta_e -0.04099 rad, thrust
+// 3182 N, printed with 4 significant digits, from the same derivatives whose reference point it is.
+// The tolerances are that rounding propagated: CL0 = 0.5325 +- 5e-5 moves alpha by 9e-6 rad (and
+// delta_e by Cm_alpha / Cm_delta_e times that), CD0 = 0.0385 +- 5e-5 moves the thrust by 4 N.
 TEST(CitationTrim, MatchesModelsDerivedTrim) {
   const CitationModel model(CitationParams{}, nullptr);
   EXPECT_NEAR(model.trim().alpha, 0.07504, 2e-5);
@@ -522,7 +522,7 @@ TEST(CitationDisturbances, InjectedLoadsAddTheirAccelerations) {
   EXPECT_NEAR(xdot[kW], -1000.0 / params.mass.mass, 1e-9);
 }
 
-// DESIGN.md / plant_model.hpp: derivatives and outputs run in the integrator's inner loop and must
+// plant_model.hpp: derivatives and outputs run in the integrator's inner loop and must
 // not allocate.
 TEST(CitationModel, DerivativesAndOutputsDoNotAllocate) {
   DisturbanceParams loads;

@@ -93,7 +93,8 @@ TEST(MissileModel, PitchAccelerationPerFinIsG2) {
   EXPECT_LT(g2, 0.0);  // b_m < 0 at M = 2: a positive fin deflection pitches nose down
 }
 
-// The truth layout uses the DESIGN.md vocabulary and the outputs carry the state and the condition.
+// The truth layout uses the shared signal vocabulary and the outputs carry the state and the
+// condition.
 TEST(MissileModel, TruthSignalsCarryStateAndFlightCondition) {
   const MissileModel model(MissileParams{}, nullptr);
   const SignalLayout& layout = model.truth_signals();

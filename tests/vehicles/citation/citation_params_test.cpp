@@ -131,7 +131,7 @@ TEST(CitationParams, AeroSetSelectsPhlabDefaultsAndKeysOverrideThem) {
   EXPECT_EQ(dasmat.aero.Cm_alpha, -0.884);
 }
 
-// Invalid values are rejected with the full key path (DESIGN.md "Configuration").
+// Invalid values are rejected with the full key path (docs/reference/scenarios.md).
 TEST(CitationParams, InvalidValuesThrowNamingTheKeyPath) {
   auto key_path_of_error = [](const std::string& yaml_text) {
     try {

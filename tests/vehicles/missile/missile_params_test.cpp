@@ -96,7 +96,7 @@ TEST(MissileParams, InvalidValuesNameTheirKeyPath) {
   }
 }
 
-// The shipped vehicle file holds the MODELS.md section 3 airframe, and every key in its plant block
+// The shipped vehicle file holds the Kim, Kim & Song airframe, and every key in its plant block
 // is one the missile loader reads (besides `model`, which the plant factory reads).
 TEST(MissileParams, VehicleFileHoldsModelsMdAirframe) {
   const YAML::Node file =
