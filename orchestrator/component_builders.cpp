@@ -24,11 +24,16 @@ class Builders final : public scenario::ComponentBuilders {
   void build_sensors(const config::ParamReader& block, const RunFacts& facts) const override {
     sensors::load_sensor_params(block, facts.truth, facts.actuators);
   }
-  void build_controller(const config::ParamReader& block, const RunFacts& facts,
-                        const YAML::Node& plant_block) const override {
+  std::vector<std::string> build_controller(const config::ParamReader& block, const RunFacts& facts,
+                                            const YAML::Node& plant_block) const override {
     const controller::ControllerContext context{facts.truth, facts.references, facts.actuators,
                                                 facts.period, &plant_block};
-    controller::build_controller(block, facts.plant_model, context);
+    std::vector<std::string> keys;
+    for (const auto& output :
+         controller::build_controller(block, facts.plant_model, context)->diagnostic_outputs()) {
+      keys.push_back(output.key());
+    }
+    return keys;
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 
 #include "common/signals.hpp"
 
@@ -29,11 +30,12 @@ RowAssembler::RowAssembler(const scenario::Scenario& scenario,
       reference_(reference_of(scenario)),
       scorer_(scenario.facts.truth, scenario.facts.references, scenario.score_signals),
       slots_(window),
-      reference_values_(scenario.facts.references.size()) {
+      reference_values_(scenario.facts.references.size()),
+      diagnostic_values_(scenario.trace_diagnostics.size()) {
   const RunFacts& facts = scenario.facts;
   if (!trace_file.empty()) {
     trace_ = std::make_unique<TraceWriter>(trace_file, facts.truth, facts.references, facts.truth,
-                                           facts.actuators);
+                                           facts.actuators, scenario.trace_diagnostics);
   }
 }
 
@@ -106,7 +108,17 @@ RowAssembler::Outcome RowAssembler::complete() {
     }
     const Nanoseconds t = next_row_ * scenario_.facts.period;
     reference_.evaluate(t, reference_values_);
-    if (trace_) trace_->write_row(t, s.truth, reference_values_, s.measured, s.stale, s.command);
+    if (trace_) {
+      // A controller in charge whose diagnostics are not the main controller's leaves NaN.
+      const bool same = s.diagnostic_names == scenario_.trace_diagnostics &&
+                        s.diagnostic_values.size() == diagnostic_values_.size();
+      for (std::size_t i = 0; i < diagnostic_values_.size(); ++i) {
+        diagnostic_values_[i] =
+            same ? s.diagnostic_values[i] : std::numeric_limits<double>::quiet_NaN();
+      }
+      trace_->write_row(t, s.truth, reference_values_, s.measured, s.stale, s.command,
+                        diagnostic_values_);
+    }
     scorer_.add_row(s.truth, reference_values_);
     previous_command_ = s.command;
     ++next_row_;

@@ -87,7 +87,8 @@ class RowAssembler {
   std::unique_ptr<TraceWriter> trace_;
   std::vector<Slot> slots_;
   std::vector<double> reference_values_;
-  std::vector<double> previous_command_;  // the command of row next_row - 1
+  std::vector<double> diagnostic_values_;  // trace.diagnostics columns of the row being written
+  std::vector<double> previous_command_;   // the command of row next_row - 1
   std::int64_t next_row_ = 0;
 };
 

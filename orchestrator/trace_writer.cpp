@@ -7,8 +7,8 @@ namespace indisim::orchestrator {
 
 TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& truth,
                          const SignalLayout& references, const SignalLayout& measured,
-                         const SignalLayout& actuators)
-    : path_(file.string()), command_columns_(actuators.size()) {
+                         const SignalLayout& actuators, const std::vector<std::string>& diagnostics)
+    : path_(file.string()), command_columns_(actuators.size() + diagnostics.size()) {
   file_ = std::fopen(path_.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write " + path_);
   buffer_.resize(1 << 16);
@@ -19,6 +19,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& 
   for (const auto& s : measured) header += "," + column_name(s, "_meas");
   for (const auto& s : measured) header += "," + s.name + "_stale";
   for (const auto& s : actuators) header += "," + column_name(s, "_cmd");
+  for (const auto& name : diagnostics) header += "," + name;
   header += "\n";
   std::fputs(header.c_str(), file_);
   formatter_ = std::thread([this] { format_blocks(); });
@@ -34,9 +35,10 @@ TraceWriter::~TraceWriter() {
 
 void TraceWriter::write_row(Nanoseconds t, std::span<const double> truth,
                             std::span<const double> reference, std::span<const double> measured,
-                            std::span<const std::uint8_t> stale, std::span<const double> command) {
+                            std::span<const std::uint8_t> stale, std::span<const double> command,
+                            std::span<const double> diagnostics) {
   filling_.times.push_back(t);
-  for (const auto part : {truth, reference, measured, command}) {
+  for (const auto part : {truth, reference, measured, command, diagnostics}) {
     filling_.values.insert(filling_.values.end(), part.begin(), part.end());
   }
   filling_.stale.insert(filling_.stale.end(), stale.begin(), stale.end());
@@ -84,7 +86,7 @@ void TraceWriter::format(const Block& block) {
   const std::size_t rows = block.times.size();
   const std::size_t doubles_per_row = block.values.size() / rows;
   const std::size_t stale_per_row = block.stale.size() / rows;
-  // The command columns come after the stale flags in the file but last in the block.
+  // Commands and diagnostics come after the stale flags in the file but last in the block.
   const std::size_t before_stale = doubles_per_row - command_columns_;
   for (std::size_t row = 0; row < rows; ++row) {
     const double* values = block.values.data() + row * doubles_per_row;

@@ -1,8 +1,9 @@
 // trace.csv (docs/reference/outputs.md): row k holds the truth, measurement and reference at t_k
 // and the command computed at t_k and held on [t_k, t_k+1). Column `t` is printed exactly from ns
 // with 9 decimals; then <sig> (truth), <sig>_ref, <sig>_meas, <sig>_stale, <act>_cmd, each with its
-// unit appended where it has one. Doubles in shortest round-trip form. Rows are streamed: memory
-// does not grow with the run.
+// unit appended where it has one, and, when the scenario asks for them (trace.diagnostics), one
+// column per diagnostic output of the main controller, named by its key. Doubles in shortest
+// round-trip form. Rows are streamed: memory does not grow with the run.
 //
 // Formatting a row (about 70 doubles in shortest form) costs more than a Citation control step's
 // integration, so it runs on a thread of its own: write_row copies the values into a block, full
@@ -29,14 +30,14 @@ class TraceWriter {
  public:
   TraceWriter(const std::filesystem::path& file, const SignalLayout& truth,
               const SignalLayout& references, const SignalLayout& measured,
-              const SignalLayout& actuators);
+              const SignalLayout& actuators, const std::vector<std::string>& diagnostics = {});
   ~TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
   void write_row(Nanoseconds t, std::span<const double> truth, std::span<const double> reference,
                  std::span<const double> measured, std::span<const std::uint8_t> stale,
-                 std::span<const double> command);
+                 std::span<const double> command, std::span<const double> diagnostics = {});
   /// Formats what is queued, flushes and closes; throws when the file could not be written
   /// completely.
   void close();
@@ -59,8 +60,8 @@ class TraceWriter {
   std::FILE* file_ = nullptr;
   std::string path_;
   std::vector<char> buffer_;
-  std::size_t command_columns_ = 0;
-  std::string line_;  // formatter thread only
+  std::size_t command_columns_ = 0;  // the columns after the stale flags: commands, diagnostics
+  std::string line_;                 // formatter thread only
 
   Block filling_;  // simulation thread only
   std::mutex mutex_;

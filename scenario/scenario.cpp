@@ -91,7 +91,9 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   }
 
   const YAML::Node plant_node = root["plant"];
-  builders.build_controller(controller_block, facts, plant_node);
+  const std::vector<std::string> main_diagnostics =
+      builders.build_controller(controller_block, facts, plant_node);
+  if (top.child("trace").flag("diagnostics", false)) s.trace_diagnostics = main_diagnostics;
   const auto standbys = top.child("controllers");
   for (const auto& name : standbys.keys()) {
     if (name == kMainController) standbys.fail(name, "the name 'controller' is the main block's");

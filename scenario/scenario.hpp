@@ -5,8 +5,10 @@
 // overrides), plant, sensors, controller, controllers.<NAME>, reference, score.signals,
 // timeouts.{ready_s, step_s, heartbeat_s}, hot_plug.shadow_steps, swaps: [{t_s: T, to: NAME}, ...]
 // (scheduled controller swaps; `indisim run --swap T:NAME` appends to them): control goes to
-// `controllers.NAME` ("controller": the main block) at the first control instant at or after T.
-// Every key is validated before anything runs; an unknown key is an error naming its path.
+// `controllers.NAME` ("controller": the main block) at the first control instant at or after T;
+// trace.diagnostics (default false): trace.csv gets one column per diagnostic output of the main
+// controller (`controller` block), NaN at steps where a controller with other diagnostics is in
+// charge. Every key is validated before anything runs; an unknown key is an error naming its path.
 //
 // Validation builds every component's block, but this library knows no component: the caller (the
 // orchestrator) injects the builders (ComponentBuilders), so that scenario/ depends on common/
@@ -50,9 +52,11 @@ class ComponentBuilders {
   /// The block `sensors` for the run's truth and actuators.
   virtual void build_sensors(const config::ParamReader& block, const RunFacts& facts) const = 0;
   /// A controller block (`controller`, `controllers.<NAME>`) for the run; `plant_block` is the
-  /// scenario's plant block (on-board model knowledge).
-  virtual void build_controller(const config::ParamReader& block, const RunFacts& facts,
-                                const YAML::Node& plant_block) const = 0;
+  /// scenario's plant block (on-board model knowledge). Returns the keys of the controller's
+  /// diagnostic outputs ("<name>_<unit>", in the order it reports them).
+  virtual std::vector<std::string> build_controller(const config::ParamReader& block,
+                                                    const RunFacts& facts,
+                                                    const YAML::Node& plant_block) const = 0;
 };
 
 struct Scenario {
@@ -61,6 +65,8 @@ struct Scenario {
   Nanoseconds duration = 0;  // ns
   RunFacts facts;            // what every component configures the run from
   std::vector<std::string> score_signals;
+  /// trace.diagnostics: the keys of the main controller's diagnostic outputs (empty: none traced).
+  std::vector<std::string> trace_diagnostics;
   Timeouts timeouts;
   std::int64_t hot_plug_shadow_steps = 10;  // a joined controller shadows this long (steps)
   std::vector<std::string> warnings;
