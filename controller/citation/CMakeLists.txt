@@ -11,5 +11,4 @@ target_sources(indisim_controller PRIVATE
   pid_attitude_controller.cpp
   pid_block.cpp
   pitch_rate_indi.cpp
-  second_order_low_pass.cpp
 )

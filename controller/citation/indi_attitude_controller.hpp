@@ -48,9 +48,9 @@
 #include "controller/citation/feedback_synchroniser.hpp"
 #include "controller/citation/hedged_reference_model.hpp"
 #include "controller/citation/pid_block.hpp"
-#include "controller/citation/second_order_low_pass.hpp"
 #include "controller/controller.hpp"
 #include "controller/controller_registry.hpp"
+#include "controller/second_order_low_pass.hpp"
 #include "vehicles/citation/citation_params.hpp"
 
 namespace indisim::controller::citation {

@@ -14,7 +14,7 @@
 #include "controller/citation/feedback_synchroniser.hpp"
 #include "controller/citation/hedged_reference_model.hpp"
 #include "controller/citation/pid_block.hpp"
-#include "controller/citation/second_order_low_pass.hpp"
+#include "controller/second_order_low_pass.hpp"
 
 namespace indisim::controller::citation {
 namespace {

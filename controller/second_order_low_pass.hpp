@@ -11,15 +11,16 @@
 // Parameters: wn (rad/s, > 0), zeta (> 0), T (s, > 0).
 // Initial condition: the first input is taken as applied forever (steady state), so the filter
 //   starts at rest on the trimmed values (x(t_-1) = x(t_0)).
-// The seed uses one identical filter on the rates and on the actuator measurements so that the
+// Seed 000 uses one identical filter on the rates and on the actuator measurements so that the
 // increments of INDI line up: the same class, constructed with the same parameters, serves both.
+// Seed 004 (section 3.2.2) does the same at wn 80 rad/s, zeta 1; the defaults here are seed 000's.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "common/config.hpp"
 
-namespace indisim::controller::citation {
+namespace indisim::controller {
 
 struct LowPassParams {
   bool enabled = true;
@@ -54,4 +55,4 @@ class SecondOrderLowPass {
   bool initialised_ = false;
 };
 
-}  // namespace indisim::controller::citation
+}  // namespace indisim::controller

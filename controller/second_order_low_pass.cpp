@@ -1,8 +1,8 @@
-#include "controller/citation/second_order_low_pass.hpp"
+#include "controller/second_order_low_pass.hpp"
 
 #include <stdexcept>
 
-namespace indisim::controller::citation {
+namespace indisim::controller {
 
 LowPassParams load_low_pass_params(const config::ParamReader& filter_block,
                                    const LowPassParams& defaults) {
@@ -47,4 +47,4 @@ Eigen::Vector3d SecondOrderLowPass::update(const Eigen::Vector3d& input) {
   return output;
 }
 
-}  // namespace indisim::controller::citation
+}  // namespace indisim::controller
