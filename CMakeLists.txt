@@ -40,7 +40,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 # vehicle_list.inc, one INDISIM_VEHICLE(v) line per name, is how the three registries
 # (vehicles/vehicle_catalogue.cpp, plant/plant_factory.cpp, controller/controller_factory.cpp)
 # join the vehicles' own lists. Adding a vehicle to the build is adding its name here.
-set(INDISIM_VEHICLES linear citation missile bebop2)
+set(INDISIM_VEHICLES linear citation missile bebop2 evtol)
 
 set(vehicle_lines "")
 foreach(vehicle IN LISTS INDISIM_VEHICLES)

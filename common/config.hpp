@@ -55,6 +55,11 @@ struct Spec {
   bool max_open = false;
 };
 
+/// The spec of a quantity that must be positive: (0, inf) in `unit`.
+constexpr Spec positive(const char* unit = "") {
+  return Spec{unit, 0, std::numeric_limits<double>::infinity(), true};
+}
+
 /// A signal's own sample clock: samples at phase + n·sample_time, n >= 0.
 struct SampleClock {
   Nanoseconds sample_time = 0;  // ns; 0: no clock of its own

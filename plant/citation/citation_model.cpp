@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "plant/body_disturbances.hpp"
 #include "plant/plant_registry.hpp"
 
 namespace indisim::plant::citation {
@@ -137,23 +138,12 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
   out.euler = euler_angles(unit_attitude);
   const double altitude = -x[kDown];
 
-  Eigen::Vector3d wind_body = Eigen::Vector3d::Zero();
-  Eigen::Vector3d gust_velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d gust_rates = Eigen::Vector3d::Zero();
-  Eigen::Vector3d injected_force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d injected_moment = Eigen::Vector3d::Zero();
-  if (with_disturbances && disturbances_ != nullptr) {
-    wind_body = out.body_to_earth.transpose() * disturbances_->wind_earth(t_s);
-    const Eigen::Matrix<double, 6, 1> gust = disturbances_->gust_body(t_s);
-    gust_velocity = gust.head<3>();
-    gust_rates = gust.tail<3>();
-    injected_force = disturbances_->force_body(t_s);
-    injected_moment = disturbances_->moment_body(t_s);
-  }
+  const BodyDisturbances disturbance =
+      body_disturbances(with_disturbances ? disturbances_ : nullptr, t_s, out.body_to_earth);
 
   // Everything aerodynamic sees the velocity and rates relative to the air mass.
-  const Eigen::Vector3d air_velocity = velocity - wind_body - gust_velocity;
-  const Eigen::Vector3d air_rates = omega - gust_rates;
+  const Eigen::Vector3d air_velocity = disturbance.air_velocity(velocity);
+  const Eigen::Vector3d air_rates = omega - disturbance.gust_rates;
   const double airspeed = std::max(air_velocity.norm(), kMinAirspeed);
   const double alpha = std::atan2(air_velocity.z(), air_velocity.x());
   const double beta = std::asin(std::clamp(air_velocity.y() / airspeed, -1.0, 1.0));
@@ -202,19 +192,21 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
   // affine, so alpha_dot = alpha_dot_0 / (1 - d alpha_dot / d alpha_dot) exactly. The air-relative
   // acceleration adds omega x wind_body, the rate of the constant earth wind seen in the rotating
   // body axes.
-  const Eigen::Vector3d specific_force_static = (aero_force + thrust_force + injected_force) / mass;
+  const Eigen::Vector3d specific_force_static =
+      (aero_force + thrust_force + disturbance.force) / mass;
   const Eigen::Vector3d acceleration_static =
       specific_force_static + gravity_body - omega.cross(velocity);
   const Eigen::Vector3d acceleration_per_alpha_dot = lift_force_per_alpha_dot / mass;
-  const double alpha_dot = alpha_rate(air_velocity, acceleration_static + omega.cross(wind_body)) /
-                           (1.0 - alpha_rate(air_velocity, acceleration_per_alpha_dot));
+  const double alpha_dot =
+      alpha_rate(air_velocity, acceleration_static + omega.cross(disturbance.wind_body)) /
+      (1.0 - alpha_rate(air_velocity, acceleration_per_alpha_dot));
   out.specific_force = specific_force_static + alpha_dot * acceleration_per_alpha_dot;
 
   const Eigen::Vector3d aero_moment(dynamic_pressure_area * geometry.span * Cl,
                                     dynamic_pressure_area * geometry.chord *
                                         (Cm + aero.Cm_alpha_dot * alpha_dot * alpha_dot_scale),
                                     dynamic_pressure_area * geometry.span * Cn);
-  const Eigen::Vector3d moment = aero_moment + injected_moment;
+  const Eigen::Vector3d moment = aero_moment + disturbance.moment;
 
   StateVector& xdot = out.xdot;
   xdot.segment<3>(kNorth) = out.body_to_earth * velocity;

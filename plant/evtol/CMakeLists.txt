@@ -1,0 +1,1 @@
+target_sources(indisim_plant PRIVATE evtol_model.cpp)

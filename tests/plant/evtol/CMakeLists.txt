@@ -1,0 +1,3 @@
+indisim_add_test(NAME evtol_model_test LABEL unit
+  SOURCES evtol_model_test.cpp
+  LIBS indisim_plant)

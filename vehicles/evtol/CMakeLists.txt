@@ -1,0 +1,1 @@
+target_sources(indisim_vehicles PRIVATE evtol_params.cpp)
