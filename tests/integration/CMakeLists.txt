@@ -8,6 +8,7 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     bebop2_test.cpp
     failure_test.cpp
     lockstep_test.cpp
+    evtol_integration_test.cpp
   LIBS Eigen3::Eigen)
 # A test program with its own participant writing into a run's partition (isolation counters).
 indisim_add_test(NAME foreign_sample_test LABEL integration SERIAL TIMEOUT 180

@@ -15,3 +15,4 @@ indisim_add_test(NAME citation_tables_test LABEL reference SERIAL ONE_PROCESS TI
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/citation_tables_test.cpp
   LIBS yaml-cpp)
 include(bebop2.cmake)
+include(evtol.cmake)

@@ -1,6 +1,7 @@
-// Support for the seed 000 reference tests: one `indisim run` of the Citation 3211 scenario (in
-// process unless asked otherwise) with --set overrides, and what the tests read back from its
-// outputs (summary.json, trace.csv and the resolved scenario.yaml, docs/reference/outputs.md).
+// Support for the reference tests: one `indisim run` of a scenario of config/scenarios (in process
+// unless asked otherwise) with --set overrides, and what the tests read back from its outputs
+// (summary.json, trace.csv and the resolved scenario.yaml, docs/reference/outputs.md); run_citation
+// runs seed 000's Citation 3211 scenario.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -14,13 +15,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
 
 namespace indisim::reference {
 
-struct CitationRun {
+struct ScenarioRun {
   YAML::Node summary;                                // summary.json (JSON is YAML)
   YAML::Node scenario;                               // the fully resolved scenario.yaml
   std::map<std::string, std::vector<double>> trace;  // trace.csv columns by name
@@ -34,24 +36,27 @@ struct CitationRun {
   }
 };
 
-/// Runs config/scenarios/citation_3211.yaml with the given `--set` assignments in `mode`
-/// (inprocess or processes); throws if indisim does not exit 0. The wall-clock failure detection
-/// (timeouts.*, no number depends on it) is widened to 60 s, as these runs share the cores with
-/// builds. A run is never repeated: a crash or a failure fails the test.
-inline CitationRun run_citation(std::vector<std::string> assignments,
-                                const std::string& mode = "inprocess") {
+using CitationRun = ScenarioRun;
+
+/// Runs config/scenarios/<scenario>.yaml with the given `--set` assignments in `mode` (inprocess or
+/// processes); throws if indisim does not exit 0. The wall-clock failure detection (timeouts.*, no
+/// number depends on it) is widened to 60 s, as these runs share the cores with builds. A run is
+/// never repeated: a crash or a failure fails the test.
+inline ScenarioRun run_reference_scenario(const std::string& scenario,
+                                          std::vector<std::string> assignments,
+                                          const std::string& mode = "inprocess") {
   for (const char* timeout : {"heartbeat_s", "step_s", "ready_s"})
     assignments.push_back(std::string("timeouts.") + timeout + "=60");
   static int serial = 0;
   const auto out =
       std::filesystem::temp_directory_path() /
-      ("indisim_citation_reference_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
-  std::string command = std::string(INDISIM_BINARY) + " run " + INDISIM_CONFIG_DIR +
-                        "/scenarios/citation_3211.yaml --mode " + mode + " --out " + out.string();
+      ("indisim_reference_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
+  std::string command = std::string(INDISIM_BINARY) + " run " + INDISIM_CONFIG_DIR + "/scenarios/" +
+                        scenario + ".yaml --mode " + mode + " --out " + out.string();
   for (const auto& assignment : assignments) command += " --set '" + assignment + "'";
   command += " > " + (out.string() + ".log") + " 2>&1";
   if (std::system(command.c_str()) != 0) throw std::runtime_error("indisim failed: " + command);
-  CitationRun run;
+  ScenarioRun run;
   run.summary = YAML::LoadFile((out / "summary.json").string());
   run.scenario = YAML::LoadFile((out / "scenario.yaml").string());
   std::ifstream trace(out / "trace.csv");
@@ -69,6 +74,12 @@ inline CitationRun run_citation(std::vector<std::string> assignments,
   std::filesystem::remove_all(out);
   std::filesystem::remove(out.string() + ".log");
   return run;
+}
+
+/// Runs config/scenarios/citation_3211.yaml (see run_reference_scenario).
+inline CitationRun run_citation(std::vector<std::string> assignments,
+                                const std::string& mode = "inprocess") {
+  return run_reference_scenario("citation_3211", std::move(assignments), mode);
 }
 
 /// The Table 2 delays of seed 000 on the two INDI feedback signals: rates 128 ms, surfaces 39.7 ms.
