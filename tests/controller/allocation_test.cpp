@@ -277,7 +277,7 @@ TEST(WlsAllocator, StopsAtTheOptimumOrAtTheIterationCap) {
       WlsAllocator(params, B).allocate(v, u_min, u_max, VectorXd::Constant(4, 0.5), u).optimal);
 }
 
-// The solve step makes no heap allocation (STYLE.md: the stepping loop does not allocate), on
+// The solve step makes no heap allocation (the stepping loop does not allocate), on
 // saturated and unsaturated problems of seed 004's size.
 TEST(WlsAllocator, AllocateDoesNotTouchTheHeap) {
   std::mt19937_64 rng(11);
