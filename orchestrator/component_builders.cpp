@@ -2,6 +2,7 @@
 
 #include "controller/controller_factory.hpp"
 #include "plant/plant_factory.hpp"
+#include "plant/plant_runner.hpp"
 #include "sensors/sensor_emulator.hpp"
 
 namespace indisim::orchestrator {
@@ -19,6 +20,7 @@ class Builders final : public scenario::ComponentBuilders {
     Eigen::VectorXd y(static_cast<Eigen::Index>(facts.truth.size()));
     setup.model->outputs(0.0, setup.model->initial_state(), setup.model->initial_command(), y);
     facts.initial_truth.assign(y.data(), y.data() + y.size());
+    facts.min_period = plant::PlantRunner::kMinGridIntervals;
     return facts;
   }
   void build_sensors(const config::ParamReader& block, const RunFacts& facts) const override {

@@ -16,8 +16,8 @@ PlantRunner::PlantRunner(std::unique_ptr<Disturbances> disturbances,
           std::span<const double>(model_->initial_command().data(),
                                   static_cast<std::size_t>(model_->initial_command().size()))),
       period_(period),
-      intervals_per_period_(
-          static_cast<int>(std::max<std::int64_t>(3, ceil_div(period, output_step)))),
+      intervals_per_period_(static_cast<int>(
+          std::max<std::int64_t>(kMinGridIntervals, ceil_div(period, output_step)))),
       state_(model_->initial_state()),
       delivered_(model_->initial_command()),
       outputs_(static_cast<Eigen::Index>(model_->truth_signals().size())) {

@@ -39,6 +39,10 @@ struct TruthSegment {
 
 class PlantRunner {
  public:
+  /// The fewest grid intervals per control period; each is at least 1 ns, so this is also the
+  /// shortest control period (ns) whose grid instants are distinct.
+  static constexpr Nanoseconds kMinGridIntervals = 3;
+
   PlantRunner(std::unique_ptr<Disturbances> disturbances, std::unique_ptr<PlantModel> model,
               const IntegratorParams& integrator,
               std::vector<command_path::CommandChannelParams> command_path, Nanoseconds period,

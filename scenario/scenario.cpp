@@ -76,6 +76,10 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   facts.truth = std::move(plant.truth);
   facts.actuators = std::move(plant.actuators);
   facts.initial_truth = std::move(plant.initial_truth);
+  if (facts.period < plant.min_period) {
+    controller_block.fail("period_s", "must be at least " + std::to_string(plant.min_period) +
+                                          " ns: the plant's truth grid needs distinct ns instants");
+  }
 
   builders.build_sensors(top.child("sensors"), facts);
 

@@ -40,6 +40,8 @@ struct PlantFacts {
   SignalLayout truth;                 // truth signals (also the measured signals)
   SignalLayout actuators;             // commands
   std::vector<double> initial_truth;  // truth at t = 0, truth order
+  /// ns, the shortest control period the plant's truth grid can represent (distinct ns instants)
+  Nanoseconds min_period = 1;
 };
 
 /// Builds (and so validates) each component's block; every method throws config::ConfigError

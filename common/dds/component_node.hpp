@@ -38,6 +38,10 @@
 //                 in flight when RUN_END came), and a hot-plugged node passes over the other runs
 //                 of its session without counting them.
 //
+// Exceptions: one thrown by the component's step (or run_input handler) fails that run with its
+// message; one thrown by drained() or after_run_control() fails every run the node serves. None
+// leaves a DDS callback.
+//
 // Threads and locks: every callback of the component runs with the node's lock held. Readers
 // deliver through the dispatcher: inline in the listener between processes, in a loop on one
 // thread within one process. The endpoints' matched counts are read without the node's lock: Fast
@@ -179,18 +183,19 @@ class ComponentNode final : public Node {
           std::lock_guard lock(mutex_);
           for (const auto& entry : sample.entries()) {
             const RunKey key{sample.session(), entry.run()};
-            if (Run* run = served(key)) component_->step(key, *run, sample, entry);
+            if (Run* run = served(key))
+              guarded(key, *run, [&] { component_->step(key, *run, sample, entry); });
           }
         },
         [this] {
           std::lock_guard lock(mutex_);
-          component_->drained();
+          guarded_all([&] { component_->drained(); });
         });
     std::function<void()> after_control;
     if constexpr (requires(Component & c) { c.after_run_control(); }) {
       after_control = [this] {
         std::lock_guard lock(mutex_);
-        component_->after_run_control();
+        guarded_all([&] { component_->after_run_control(); });
       };
     }
     control_reader_ = std::make_unique<Reader<RunControl>>(
@@ -234,11 +239,11 @@ class ComponentNode final : public Node {
         [this, on_sample](const Sample& sample) {
           std::lock_guard lock(mutex_);
           const RunKey key = key_of(sample);
-          if (Run* run = served(key)) on_sample(key, *run, sample);
+          if (Run* run = served(key)) guarded(key, *run, [&] { on_sample(key, *run, sample); });
         },
         [this, on_drained] {
           std::lock_guard lock(mutex_);
-          on_drained();
+          guarded_all(on_drained);
         });
   }
   /// Every run this node serves, by (session, run): a session's runs are one range.
@@ -278,6 +283,32 @@ class ComponentNode final : public Node {
   void sleep_for_test() const {
     if (options_.test_step_sleep_us > 0) {
       std::this_thread::sleep_for(std::chrono::microseconds(options_.test_step_sleep_us));
+    }
+  }
+
+  /// Runs library code of the component for `run`: an exception fails the run with its message
+  /// (FAILED, so the orchestrator ends it) instead of leaving the DDS callback, where it would
+  /// abort the process.
+  template <class Work>
+  void guarded(const RunKey& key, Run& run, Work&& work) {
+    try {
+      work();
+    } catch (const std::exception& error) {
+      spdlog::error("run {}: {} failed: {}", key.run, label_, error.what());
+      fail(key, run, run.last_step, 0, error.what());
+    }
+  }
+  /// The same for work that concerns every run the node serves (drained(), after_run_control()):
+  /// an exception fails each run still taking input.
+  template <class Work>
+  void guarded_all(Work&& work) {
+    try {
+      work();
+    } catch (const std::exception& error) {
+      spdlog::error("{} failed: {}", label_, error.what());
+      for (auto& [key, run] : runs_) {
+        if (!run->stopped) fail(key, *run, run->last_step, 0, error.what());
+      }
     }
   }
 

@@ -136,10 +136,17 @@ void OrchestratorNode::take(const Frames& frames, Add add) {
   for (const auto& entry : frames.entries()) {
     ActiveRun* run = running(frames.session(), entry.run());
     if (run == nullptr) continue;
-    const std::optional<bool> fitted = add(*run, entry);
-    if (!fitted) continue;
-    if (!*fitted) ++run->out_of_order;
-    complete_rows(*run);
+    try {
+      const std::optional<bool> fitted = add(*run, entry);
+      if (!fitted) continue;
+      if (!*fitted) ++run->out_of_order;
+      complete_rows(*run);
+    } catch (const std::exception& error) {
+      // Assembling, scoring or writing a row failed (a trace write, a frame that does not fit the
+      // layout): the run ends failed with the message instead of the exception leaving the DDS
+      // callback, which would abort the process.
+      finish(*run, RunStatus::failed, error.what());
+    }
   }
 }
 

@@ -14,3 +14,6 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
 indisim_add_test(NAME foreign_sample_test LABEL integration SERIAL TIMEOUT 180
   SOURCES foreign_sample_test.cpp
   LIBS indisim_dds)
+# Hardening against faults and bad input (exit codes, damaged stores, unwritable outputs, leaks).
+indisim_add_test(NAME hardening_test LABEL integration SERIAL TIMEOUT 300
+  SOURCES hardening_test.cpp)
