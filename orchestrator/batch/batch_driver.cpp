@@ -267,6 +267,15 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
         << " already holds a result store: continue it with --resume or choose another --out\n";
     return kExitUsage;
   }
+  if (ResultStore::exists(out_dir)) {
+    // Continuing a store that lost its contents would silently run every index again.
+    if (const std::string why = ResultStore::damage(out_dir); !why.empty()) {
+      std::cerr << "indisim: " << (out_dir / ResultStore::kFileName).string()
+                << " is not a result store that can be continued (" << why
+                << "); it is left as it is: restore it or choose another --out\n";
+      return kExitUsage;
+    }
+  }
   const std::uint64_t total = spec.run_count();
   std::vector<RunPoint> points;
   points.reserve(total);

@@ -86,6 +86,31 @@ bool ResultStore::exists(const fs::path& directory) {
   return fs::exists(directory / kFileName);
 }
 
+std::string ResultStore::damage(const fs::path& directory) {
+  const std::string file = (directory / kFileName).string();
+  std::error_code error;
+  if (fs::file_size(file, error) == 0 || error) return "it is empty";
+  sqlite3* db = nullptr;
+  std::string why;
+  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    why = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
+  } else {
+    // A file that is no database fails here ("file is not a database"), not at open.
+    sqlite3_stmt* query = nullptr;
+    const char* sql = "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'runs'";
+    if (sqlite3_prepare_v2(db, sql, -1, &query, nullptr) != SQLITE_OK) {
+      why = sqlite3_errmsg(db);
+    } else if (sqlite3_step(query) != SQLITE_ROW) {
+      why = sqlite3_errmsg(db);
+    } else if (sqlite3_column_int(query, 0) != 1) {
+      why = "it has no result store schema (no table runs)";
+    }
+    sqlite3_finalize(query);
+  }
+  sqlite3_close(db);
+  return why;
+}
+
 ResultStore::ResultStore(const fs::path& directory) {
   fs::create_directories(directory);
   const std::string file = (directory / kFileName).string();

@@ -56,6 +56,10 @@ class ResultStore {
 
   /// True when `directory` holds a result store file.
   static bool exists(const std::filesystem::path& directory);
+  /// Why the store file in `directory` cannot be continued ("" when it can): it is not an SQLite
+  /// database (empty, truncated, another file) or has no result store schema. Opens it read-only,
+  /// so a damaged store is never overwritten.
+  static std::string damage(const std::filesystem::path& directory);
 
   std::optional<std::string> meta(const std::string& key) const;
   void set_meta(const std::string& key, const std::string& value);

@@ -28,5 +28,34 @@ TEST(Hardening, ControlPeriodBelowTheTruthGridIsRejected) {
   }
 }
 
+// A batch of two short runs of the linear demo in `dir`.
+fs::path write_small_batch(const TempDir& dir) {
+  const fs::path file = dir / "batch.yaml";
+  std::ofstream(file) << "base: " << scenario_path("linear_siso") << "\n"
+                      << "set: { duration_s: 0.5 }\n"
+                      << "sweep: { controller.K_x: [3, 5] }\n";
+  return file;
+}
+
+// --resume on a result store that exists but is empty (truncated to 0 bytes) or is no store at
+// all is refused (exit 2, nothing run) and the file is left as it was, instead of being taken for
+// a new batch and every run repeated.
+TEST(Hardening, ResumeOfAnEmptyOrForeignResultStoreIsRefusedAndLeavesIt) {
+  for (const std::string& content : {std::string(), std::string("not a database\n")}) {
+    TempDir dir;
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    std::ofstream(out / "results.sqlite") << content;
+    const auto batch =
+        run_indisim({"batch", write_small_batch(dir).string(), "--out", out.string(), "--resume"},
+                    dir.path(), 120);
+    EXPECT_EQ(batch.exit_code, 2) << batch.standard_error;
+    EXPECT_NE(batch.standard_error.find("results.sqlite"), std::string::npos)
+        << batch.standard_error;
+    EXPECT_TRUE(read_text(out / "results.sqlite") == content) << "the store was overwritten";
+    EXPECT_FALSE(fs::exists(out / "results.csv"));
+  }
+}
+
 }  // namespace
 }  // namespace indisim::test
