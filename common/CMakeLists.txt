@@ -1,6 +1,7 @@
 # Time, configuration and signal vocabulary: plain C++, no DDS.
 add_library(indisim_common STATIC
   config.cpp
+  output_file.cpp
   random.cpp
   run_facts.cpp
   signals.cpp

@@ -14,6 +14,7 @@
 
 #include "common/component_names.hpp"
 #include "common/dds/participant.hpp"
+#include "common/output_file.hpp"
 #include "controller/node/controller_node.hpp"
 #include "orchestrator/component_builders.hpp"
 #include "orchestrator/exit_codes.hpp"
@@ -26,12 +27,6 @@
 namespace indisim::orchestrator {
 namespace fs = std::filesystem;
 namespace {
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
 
 dds::NodeOptions with_sleep(dds::NodeOptions options, const std::map<std::string, int>& slow,
                             const std::string& component) {
@@ -131,9 +126,9 @@ void write_outputs(const RunResult& result, const fs::path& out_dir) {
   for (const auto& join : result.joins) {
     if (join.file.empty()) continue;
     fs::create_directories((out_dir / join.file).parent_path());
-    write_text(out_dir / join.file, join.block_yaml);
+    write_file_atomically(out_dir / join.file, join.block_yaml);
   }
-  write_text(out_dir / "summary.json", result.to_json());
+  write_file_atomically(out_dir / "summary.json", result.to_json());
 }
 
 }  // namespace
@@ -143,7 +138,7 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
   const fs::path out_dir =
       request.out_dir.empty() ? fs::path("out") / scenario->name() : fs::path(request.out_dir);
   fs::create_directories(out_dir / "logs");
-  write_text(out_dir / "scenario.yaml", scenario->text);
+  write_file_atomically(out_dir / "scenario.yaml", scenario->text);
   for (const char* stale : {"summary.json", "trace.csv", "joins"}) fs::remove_all(out_dir / stale);
 
   auto logger = spdlog::basic_logger_mt("orchestrator",

@@ -1,5 +1,6 @@
 #include "orchestrator/trace_writer.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <stdexcept>
 
@@ -8,11 +9,10 @@ namespace indisim::orchestrator {
 TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& truth,
                          const SignalLayout& references, const SignalLayout& measured,
                          const SignalLayout& actuators, const std::vector<std::string>& diagnostics)
-    : path_(file.string()), command_columns_(actuators.size() + diagnostics.size()) {
-  file_ = std::fopen(path_.c_str(), "w");
-  if (file_ == nullptr) throw std::runtime_error("cannot write " + path_);
+    : command_columns_(actuators.size() + diagnostics.size()) {
+  file_ = std::make_unique<OutputFile>(file);
   buffer_.resize(1 << 16);
-  std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
+  std::setvbuf(file_->stream(), buffer_.data(), _IOFBF, buffer_.size());
   std::string header = "t";
   for (const auto& s : truth) header += "," + column_name(s);
   for (const auto& s : references) header += "," + column_name(s, "_ref");
@@ -21,7 +21,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& 
   for (const auto& s : actuators) header += "," + column_name(s, "_cmd");
   for (const auto& name : diagnostics) header += "," + name;
   header += "\n";
-  std::fputs(header.c_str(), file_);
+  if (std::fputs(header.c_str(), file_->stream()) < 0) write_error_ = errno;
   formatter_ = std::thread([this] { format_blocks(); });
 }
 
@@ -37,6 +37,8 @@ void TraceWriter::write_row(Nanoseconds t, std::span<const double> truth,
                             std::span<const double> reference, std::span<const double> measured,
                             std::span<const std::uint8_t> stale, std::span<const double> command,
                             std::span<const double> diagnostics) {
+  if (const int error = write_error_.load(std::memory_order_relaxed); error != 0)
+    throw std::runtime_error(output_error(file_->path(), error));
   filling_.times.push_back(t);
   for (const auto part : {truth, reference, measured, command, diagnostics}) {
     filling_.values.insert(filling_.values.end(), part.begin(), part.end());
@@ -97,12 +99,15 @@ void TraceWriter::format(const Block& block) {
     }
     for (std::size_t i = before_stale; i < doubles_per_row; ++i) append(values[i]);
     line_ += '\n';
-    std::fwrite(line_.data(), 1, line_.size(), file_);
+    if (std::fwrite(line_.data(), 1, line_.size(), file_->stream()) != line_.size() &&
+        write_error_.load(std::memory_order_relaxed) == 0) {
+      write_error_.store(errno != 0 ? errno : EIO, std::memory_order_relaxed);
+    }
   }
 }
 
 void TraceWriter::close() {
-  if (file_ == nullptr) return;
+  if (!file_) return;
   if (!filling_.times.empty()) hand_over_filling_block();
   {
     std::lock_guard lock(mutex_);
@@ -110,10 +115,8 @@ void TraceWriter::close() {
   }
   changed_.notify_all();
   formatter_.join();
-  const bool failed = std::ferror(file_) != 0;
-  const bool close_failed = std::fclose(file_) != 0;
-  file_ = nullptr;
-  if (failed || close_failed) throw std::runtime_error("writing " + path_ + " failed");
+  const std::unique_ptr<OutputFile> file = std::move(file_);
+  file->commit(write_error_.load(std::memory_order_relaxed));
 }
 
 }  // namespace indisim::orchestrator

@@ -12,15 +12,18 @@
 // order.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <span>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "common/output_file.hpp"
 #include "common/signals.hpp"
 #include "common/time.hpp"
 
@@ -35,11 +38,14 @@ class TraceWriter {
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
+  /// Queues one row; throws once a write of the file has failed (a full disk): the run learns
+  /// it when it happens, not only at close().
   void write_row(Nanoseconds t, std::span<const double> truth, std::span<const double> reference,
                  std::span<const double> measured, std::span<const std::uint8_t> stale,
                  std::span<const double> command, std::span<const double> diagnostics = {});
-  /// Formats what is queued, flushes and closes; throws when the file could not be written
-  /// completely.
+  /// Formats what is queued, flushes, closes and renames the file into place (it is written
+  /// under a temporary name until then); throws with the path and the system's reason when it
+  /// could not be written completely, and the trace is then removed.
   void close();
 
  private:
@@ -57,8 +63,8 @@ class TraceWriter {
   void format(const Block& block);
   void append(double value);
 
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  std::unique_ptr<OutputFile> file_;  // null once closed
+  std::atomic<int> write_error_{0};   // errno of the first failed write (formatter thread)
   std::vector<char> buffer_;
   std::size_t command_columns_ = 0;  // the columns after the stale flags: commands, diagnostics
   std::string line_;                 // formatter thread only

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/output_file.hpp"
 #include "common/random.hpp"
 #include "orchestrator/batch/batch_spec.hpp"
 #include "orchestrator/batch/lane.hpp"
@@ -228,7 +229,7 @@ class BatchRunner {
     if (request_.keep_traces == "failed" && result.status == RunStatus::completed) {
       fs::remove_all(trace_dir(index));
     } else if (request_.keep_traces != "none") {
-      std::ofstream(trace_dir(index) / "summary.json", std::ios::trunc) << result.to_json();
+      write_file_atomically(trace_dir(index) / "summary.json", result.to_json());
     }
     scenarios_.erase(index);
     spdlog::info("run {} {} {}", index, orchestrator::to_string(result.status), result.reason);

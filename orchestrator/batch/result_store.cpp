@@ -5,9 +5,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/config.hpp"
+#include "common/output_file.hpp"
 
 namespace indisim::batch {
 namespace fs = std::filesystem;
@@ -290,9 +292,8 @@ std::vector<std::string> csv_columns(const std::vector<StoredRun>& rows,
 void write_results_csv(const std::vector<StoredRun>& rows,
                        const std::vector<std::string>& varied_keys, const fs::path& file) {
   const auto columns = csv_columns(rows, varied_keys);
-  const fs::path temporary = file.string() + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(temporary, std::ios::trunc);
     for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << csv_field(columns[i]);
     out << "\n";
     for (const auto& row : rows) {
@@ -315,10 +316,9 @@ void write_results_csv(const std::vector<StoredRun>& rows,
       }
       out << "\n";
     }
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
   }
   // Readers never see a half-written results.csv.
-  fs::rename(temporary, file);
+  write_file_atomically(file, out.str());
 }
 
 }  // namespace indisim::batch

@@ -57,5 +57,89 @@ TEST(Hardening, ResumeOfAnEmptyOrForeignResultStoreIsRefusedAndLeavesIt) {
   }
 }
 
+// A small tmpfs of its own (needs root, as the test suite runs; skipped otherwise), unmounted and
+// removed with the directory.
+class SmallDisk {
+ public:
+  SmallDisk(const TempDir& dir, const std::string& size) : path_(dir / "disk") {
+    fs::create_directories(path_);
+    const std::string command =
+        "mount -t tmpfs -o size=" + size + " tmpfs " + path_.string() + " 2>/dev/null";
+    mounted_ = std::system(command.c_str()) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) std::system(("umount " + path_.string()).c_str());
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool mounted() const { return mounted_; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  bool mounted_ = false;
+};
+
+// No output is left empty or cut short behind a completed-looking run: every regular file in
+// `dir` (logs aside) is non-empty and no temporary is left.
+void expect_no_partial_outputs(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    EXPECT_GT(entry.file_size(), 0u) << entry.path() << " is empty";
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos)
+        << entry.path() << " is left";
+  }
+}
+
+// A trace that does not fit on the disk fails the run when its write fails, long before the run's
+// end, with the trace's path and the system's reason; the summary (which fits once the trace is
+// removed) says so, and no output is left empty or half-written. Both modes.
+TEST(Hardening, TraceThatDoesNotFitFailsTheRunWhenItsWriteFails) {
+  for (const char* mode : {"inprocess", "processes"}) {
+    TempDir dir;
+    SmallDisk disk(dir, "256k");
+    if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
+    // 30000 rows of about 100 bytes: 3 MB of trace against 256 KB of disk.
+    const auto run =
+        run_indisim({"run", scenario_path("linear_siso"), "--out", (disk.path() / "run").string(),
+                     "--mode", mode, "--set", "duration_s=300"},
+                    dir.path(), 120);
+    EXPECT_EQ(run.exit_code, 1) << mode << ": " << run.standard_error;
+    const std::string summary = read_text(disk.path() / "run" / "summary.json");
+    EXPECT_EQ(json_string_field(summary, "status"), "failed") << summary << run.standard_error;
+    const std::string reason = json_string_field(summary, "reason");
+    EXPECT_NE(reason.find("trace.csv"), std::string::npos) << reason;
+    EXPECT_NE(reason.find("No space left on device"), std::string::npos) << reason;
+    const auto steps = json_raw_field(summary, "steps");
+    EXPECT_LT(std::atoll(steps.c_str()), 30000) << "the failed write was reported at the end";
+    expect_no_partial_outputs(disk.path() / "run");
+  }
+}
+
+// On a full disk the first output (scenario.yaml) cannot be written: exit 1 naming the file and
+// the system's reason, before any component starts, and no empty file left.
+TEST(Hardening, OutputOnAFullDiskIsExit1WithPathAndReason) {
+  TempDir dir;
+  SmallDisk disk(dir, "64k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
+  fs::create_directories(disk.path() / "run" / "logs");
+  {
+    std::ofstream filler(disk.path() / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), block.size())) {
+    }
+  }
+  const auto run = run_indisim({"run", scenario_path("linear_siso"), "--out",
+                                (disk.path() / "run").string(), "--mode", "inprocess"},
+                               dir.path(), 60);
+  EXPECT_EQ(run.exit_code, 1) << run.standard_error;
+  EXPECT_NE(run.standard_error.find("scenario.yaml"), std::string::npos) << run.standard_error;
+  EXPECT_NE(run.standard_error.find("No space left on device"), std::string::npos)
+      << run.standard_error;
+  EXPECT_FALSE(fs::exists(disk.path() / "run" / "summary.json"));
+  EXPECT_FALSE(fs::exists(disk.path() / "run" / "trace.csv"));
+  expect_no_partial_outputs(disk.path() / "run");
+}
+
 }  // namespace
 }  // namespace indisim::test
