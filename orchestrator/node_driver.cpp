@@ -8,11 +8,15 @@
 #include <thread>
 
 #include "orchestrator/exit_codes.hpp"
+#include "orchestrator/process_supervisor.hpp"
 
 namespace indisim::orchestrator {
 
 int serve_node(const NodeRequest& request, const std::atomic<int>& interrupt_signal) {
   const dds::NodeOptions& options = request.options;
+  // A node started by its invocation (--session) leaves the clean-up to that invocation, which
+  // did it before starting it.
+  if (options.session == 0) clean_stale_shared_memory_at_start();
   dds::Dispatcher dispatcher(dds::Dispatcher::Mode::inline_in_listener);
   dds::Participant participant({options.domain, options.session, request.name});
   const std::unique_ptr<dds::Node> node = request.make_node(participant, dispatcher, options);

@@ -172,18 +172,32 @@ std::set<std::string> shared_memory_mapped_by_others() {
   return mapped;
 }
 
-}  // namespace
-
-void clean_stale_shared_memory() {
-  // What `fastdds shm clean` (fastdds-tools, shm/clean.py) does, without its Python start-up:
-  // that takes seconds on a loaded machine and pushed failed runs past their 5 s bound. A lock
-  // file that can be taken has no live owner, so its files go.
+// What `fastdds shm clean` (fastdds-tools, shm/clean.py) does, without its Python start-up: that
+// takes seconds on a loaded machine and pushed failed runs past their 5 s bound. A lock file that
+// can be taken has no live owner, so its files go; one modified less than `min_age_s` ago is left.
+void clean_stale_lock_files(double min_age_s) {
+  const auto now = std::filesystem::file_time_type::clock::now();
   for (const auto& lock_name : fast_dds_lock_files()) {
+    if (min_age_s > 0) {
+      std::error_code error;
+      const auto modified = std::filesystem::last_write_time(kSharedMemory / lock_name, error);
+      if (error || std::chrono::duration<double>(now - modified).count() < min_age_s) continue;
+    }
     const int fd = open((kSharedMemory / lock_name).c_str(), O_RDWR | O_CLOEXEC);
     if (fd < 0) continue;
     if (flock(fd, LOCK_EX | LOCK_NB) == 0) remove_fast_dds_files(lock_name);
     close(fd);  // releases the lock
   }
+}
+
+}  // namespace
+
+void clean_stale_shared_memory() {
+  clean_stale_lock_files(0);
+}
+
+void clean_stale_shared_memory_at_start() {
+  clean_stale_lock_files(kStaleAge_s);
 }
 
 void remove_own_shared_memory() {

@@ -157,6 +157,7 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
               scenario->name().c_str(), mode, out_dir.string().c_str());
   std::fflush(stdout);
 
+  clean_stale_shared_memory_at_start();
   ProcessSupervisor supervisor;
   const bool in_process = request.spawn_components && request.in_process;
   if (request.spawn_components && !request.in_process) {

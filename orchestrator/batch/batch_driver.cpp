@@ -24,6 +24,7 @@
 #include "orchestrator/batch/worker_pool.hpp"
 #include "orchestrator/component_builders.hpp"
 #include "orchestrator/exit_codes.hpp"
+#include "orchestrator/process_supervisor.hpp"
 #include "scenario/composition.hpp"
 
 namespace indisim::batch {
@@ -289,6 +290,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
                              request.domain);
   }
 
+  orchestrator::clean_stale_shared_memory_at_start();
   std::unique_ptr<WorkerPool> pool;
   std::vector<WorkerPool::Worker> workers;
   if (const auto missing = find_workers(request, pool, workers, interrupt_signal);

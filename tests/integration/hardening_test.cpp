@@ -141,5 +141,54 @@ TEST(Hardening, OutputOnAFullDiskIsExit1WithPathAndReason) {
   expect_no_partial_outputs(disk.path() / "run");
 }
 
+// SIGKILL of the parent `indisim run` (an OOM kill, a CI timeout) ten times leaves the Fast DDS
+// segments of its processes in /dev/shm (nothing of theirs is alive to remove them); the next
+// invocation removes those whose owners are gone before it starts, so after one normal run
+// /dev/shm holds no new file without a live owner. Files of other programs running meanwhile are
+// held by their owners and do not count.
+TEST(Hardening, KilledParentsLeaveNoSharedMemoryAfterTheNextRun) {
+  const auto before = shared_memory_files();
+  for (int kill_number = 0; kill_number < 10; ++kill_number) {
+    TempDir dir;
+    fs::create_directories(dir / "run");
+    IndisimProcess run({"run", scenario_path("linear_siso"), "--out", (dir / "run").string(),
+                        "--mode", "processes", "--set", "duration_s=300"},
+                       dir / "run");
+    std::vector<pid_t> children;
+    for (const char* name : {"node plant", "node sensors", "node controller"}) {
+      const pid_t pid = wait_for_child(run.pid(), name, 20);
+      ASSERT_GT(pid, 0) << name << " did not start: " << run.standard_error();
+      children.push_back(pid);
+    }
+    // Until the run steps: every participant has created its segments and ports.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (run.standard_output().find("started") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ASSERT_EQ(kill(run.pid(), SIGKILL), 0);
+    ASSERT_NE(run.wait(10), -1);
+    for (pid_t child : children) {
+      for (int i = 0; i < 500 && alive(child); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      ASSERT_FALSE(alive(child)) << "a component outlived its parent";
+    }
+  }
+  EXPECT_FALSE(leftover_shared_memory(before).empty())
+      << "the kills left nothing behind: the test shows nothing";
+  // The clean-up leaves lock files younger than 2 s (a process of another invocation may be
+  // starting); the last kill's are older by the time the next run starts.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  TempDir dir;
+  const auto normal = run_scenario(scenario_path("linear_siso"), dir / "run",
+                                   {"--mode", "processes", "--set", "duration_s=1"}, 120);
+  ASSERT_EQ(normal.exit_code, 0) << normal.standard_error;
+  const auto leftovers = leftover_shared_memory(before);
+  std::string names;
+  for (const auto& name : leftovers) names += name + " ";
+  EXPECT_TRUE(leftovers.empty()) << "left in /dev/shm: " << names;
+}
+
 }  // namespace
 }  // namespace indisim::test
