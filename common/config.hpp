@@ -86,6 +86,8 @@ class LoadContext {
   /// Keys that only another variant uses are ignored with a warning, unless given with --set.
   void check_unused(const YAML::Node& root);
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// A warning about the configuration that is not about one unused key (summary.json keeps it).
+  void warn(std::string text) { warnings_.push_back(std::move(text)); }
 
  private:
   void check_node(const YAML::Node& node, const std::string& path);

@@ -74,9 +74,15 @@ struct InProcessComponents {
 // The validated scenario of the run, with the seed it uses recorded in its text.
 std::shared_ptr<scenario::Scenario> validated_scenario(const RunRequest& request) {
   config::LoadContext context;
-  YAML::Node root = scenario::resolve_scenario_file(request.scenario_file, request.sets, context);
-  scenario::append_swaps(root, request.swaps);
-  auto s = std::make_shared<scenario::Scenario>(load_scenario(root, context, request.seed));
+  std::shared_ptr<scenario::Scenario> s;
+  try {
+    YAML::Node root = scenario::resolve_scenario_file(request.scenario_file, request.sets, context);
+    scenario::append_swaps(root, request.swaps);
+    s = std::make_shared<scenario::Scenario>(load_scenario(root, context, request.seed));
+  } catch (const YAML::Exception& error) {
+    // A conversion no loader checked (a list where a name belongs): still the configuration's.
+    throw config::ConfigError(request.scenario_file, error.what());
+  }
   for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
   scenario::record_seed(*s);
   return s;
@@ -135,6 +141,21 @@ void write_outputs(const RunResult& result, const fs::path& out_dir) {
 
 int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_signal) {
   const auto scenario = validated_scenario(request);
+  if (request.pace > 0) {
+    // Paced, a control step takes period / pace of wall time; the step timeout must not take
+    // that for a stall (half of it leaves room for a late step).
+    const double step_wall_s = ns_to_seconds(scenario->facts.period) / request.pace;
+    if (step_wall_s > scenario->timeouts.step_s / 2) {
+      throw config::ConfigError(
+          "--pace", config::format_double(request.pace) + " makes a control step last " +
+                        config::format_double(step_wall_s) +
+                        " s of wall time, more than half of timeouts.step_s (" +
+                        config::format_double(scenario->timeouts.step_s) + " s): give at least " +
+                        config::format_double(2 * ns_to_seconds(scenario->facts.period) /
+                                              scenario->timeouts.step_s) +
+                        " or raise timeouts.step_s");
+    }
+  }
   const fs::path out_dir =
       request.out_dir.empty() ? fs::path("out") / scenario->name() : fs::path(request.out_dir);
   fs::create_directories(out_dir / "logs");

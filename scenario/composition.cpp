@@ -1,5 +1,8 @@
 #include "scenario/composition.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -11,14 +14,99 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Bounds of what composing a scenario may cost, checked before anything is expanded: YAML aliases
+// make a document of a few hundred bytes expand to billions of nodes when it is merged, cloned or
+// walked, and includes can fan out (each file including the next several times).
+constexpr std::uintmax_t kMaxFileBytes = 1 << 20;  // bytes of one file
+constexpr std::size_t kMaxNodes = 100'000;         // nodes of one document, aliases expanded
+constexpr std::size_t kMaxTextBytes = 4 << 20;     // bytes of its scalars, aliases expanded
+constexpr int kMaxIncludedFiles = 64;              // files read by one composition, in total
+
+std::string child_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+struct Expansion {
+  std::size_t nodes = 0;
+  std::size_t text_bytes = 0;
+};
+
+// Walks a document as its users will (aliases expanded) within the bounds above, and rejects
+// duplicate keys in a mapping (YAML says they are an error; yaml-cpp keeps both and the first
+// silently wins) and keys that are not scalars. `where` names the document in errors.
+void inspect(const YAML::Node& node, const std::string& path, const std::string& where,
+             Expansion& expansion) {
+  if (++expansion.nodes > kMaxNodes) {
+    throw config::ConfigError(path, where + " expands to more than " + std::to_string(kMaxNodes) +
+                                        " YAML nodes (aliases count once per use)");
+  }
+  if (node.IsScalar()) {
+    expansion.text_bytes += node.Scalar().size();
+    if (expansion.text_bytes > kMaxTextBytes) {
+      throw config::ConfigError(path, where + " expands to more than " +
+                                          std::to_string(kMaxTextBytes) +
+                                          " bytes of values (aliases count once per use)");
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      inspect(node[i], path + "[" + std::to_string(i) + "]", where, expansion);
+  } else if (node.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& item : node) {
+      if (!item.first.IsScalar()) throw config::ConfigError(path, "a key must be a name");
+      const std::string key = item.first.Scalar();
+      if (!keys.insert(key).second)
+        throw config::ConfigError(child_path(path, key), "duplicate key in " + where);
+      inspect(item.second, child_path(path, key), where, expansion);
+    }
+  }
+}
+
+// Counts YAML aliases while parsing (yaml-cpp's Node API does not show them).
+class AliasCounter final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { ++aliases; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  int aliases = 0;
+};
+
+bool has_alias(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  AliasCounter counter;
+  while (parser.HandleNextDocument(counter)) {
+  }
+  return counter.aliases > 0;
+}
+
 YAML::Node read_yaml_file(const fs::path& file, const std::string& key_path) {
+  std::error_code error;
+  if (fs::is_directory(file, error))
+    throw config::ConfigError(key_path, file.string() + " is a directory, not a YAML file");
   std::ifstream in(file);
   if (!in) throw config::ConfigError(key_path, "cannot read file " + file.string());
+  const auto size = fs::file_size(file, error);
+  if (!error && size > kMaxFileBytes) {
+    throw config::ConfigError(
+        key_path, file.string() + " is larger than " + std::to_string(kMaxFileBytes) + " bytes");
+  }
   try {
     YAML::Node node = YAML::Load(in);
     if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
     if (!node.IsMap())
       throw config::ConfigError(key_path, file.string() + " is not a YAML mapping");
+    Expansion expansion;
+    inspect(node, "", file.string(), expansion);
     return node;
   } catch (const YAML::Exception& error) {
     throw config::ConfigError(key_path, file.string() + ": " + error.what());
@@ -36,8 +124,13 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-YAML::Node load_with_includes(const fs::path& file, const std::string& key_path, int depth) {
+YAML::Node load_with_includes(const fs::path& file, const std::string& key_path, int depth,
+                              int& files_read) {
   if (depth > 16) throw config::ConfigError(key_path, "include nesting deeper than 16");
+  if (++files_read > kMaxIncludedFiles) {
+    throw config::ConfigError(
+        key_path, "more than " + std::to_string(kMaxIncludedFiles) + " files included in total");
+  }
   YAML::Node own = read_yaml_file(file, key_path);
   YAML::Node result(YAML::NodeType::Map);
   if (own["include"]) {
@@ -46,12 +139,16 @@ YAML::Node load_with_includes(const fs::path& file, const std::string& key_path,
     if (includes.IsScalar())
       names.push_back(includes.Scalar());
     else if (includes.IsSequence()) {
-      for (const auto& item : includes) names.push_back(item.as<std::string>());
+      for (const auto& item : includes) {
+        if (!item.IsScalar()) throw config::ConfigError("include", "expected a list of file names");
+        names.push_back(item.Scalar());
+      }
     } else {
       throw config::ConfigError("include", "expected a file name or a list of file names");
     }
     for (const auto& name : names) {
-      result = merge(result, load_with_includes(file.parent_path() / name, "include", depth + 1));
+      result = merge(
+          result, load_with_includes(file.parent_path() / name, "include", depth + 1, files_read));
     }
     own.remove("include");
   }
@@ -89,10 +186,14 @@ void apply_override(YAML::Node& root, const std::string& assignment, config::Loa
   const std::string text = assignment.substr(equals + 1);
   YAML::Node value;
   try {
+    // A value on the command line has no use for aliases; refused, they cannot expand.
+    if (has_alias(text)) throw config::ConfigError(path, "YAML aliases (*name) are not accepted");
     value = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     throw config::ConfigError(path, "value is not valid YAML: " + std::string(error.what()));
   }
+  Expansion expansion;
+  inspect(value, path, "the value", expansion);
   std::vector<std::string> parts;
   std::stringstream stream(path);
   for (std::string part; std::getline(stream, part, '.');) {
@@ -118,12 +219,15 @@ void apply_override(YAML::Node& root, const std::string& assignment, config::Loa
 
 YAML::Node resolve_scenario_file(const fs::path& file, const std::vector<std::string>& overrides,
                                  config::LoadContext& context) {
-  YAML::Node root = load_with_includes(file, "", 0);
+  int files_read = 0;
+  YAML::Node root = load_with_includes(file, "", 0, files_read);
   for (const auto& assignment : overrides) apply_override(root, assignment, context);
   if (!root["name"]) root["name"] = file.stem().string();
   const YAML::Node sensors = root["sensors"];
   if (sensors && sensors.IsMap() && sensors["profile"]) {
-    const std::string profile = sensors["profile"].as<std::string>();
+    if (!sensors["profile"].IsScalar())
+      throw config::ConfigError("sensors.profile", "expected the name of a sensor profile");
+    const std::string profile = sensors["profile"].Scalar();
     std::optional<YAML::Node> base;
     for (const auto& directory : profile_directories(file)) {
       if (fs::exists(directory / (profile + ".yaml"))) {

@@ -34,7 +34,8 @@ std::vector<ScheduledSwap> load_swaps(const YAML::Node& root, const config::Para
       throw config::ConfigError(path + ".t_s", "expected a number");
     }
     if (!(t_s >= 0)) throw config::ConfigError(path + ".t_s", "must be >= 0 s");
-    const std::string to = item["to"].as<std::string>();
+    if (!item["to"].IsScalar()) throw config::ConfigError(path + ".to", "expected a name");
+    const std::string to = item["to"].Scalar();
     bool known = to == kMainController;
     for (const auto& name : facts.standby_controllers) known = known || name == to;
     if (!known) {
@@ -57,9 +58,19 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   s.root = root;
   const config::ParamReader top(root, "", context);
   facts.scenario = top.text("name", "scenario");
+  // The name names the output directory (out/<name>): it must stay one directory below out/.
+  if (facts.scenario.empty() || facts.scenario == "." || facts.scenario == ".." ||
+      facts.scenario.find_first_of("/\\") != std::string::npos) {
+    top.fail("name", "'" + facts.scenario + "' is not a name (no path separators, not . or ..)");
+  }
   top.text("description", "");
+  constexpr double kMaxSeed = 9.0e15;  // seeds stay exact as doubles (YAML, JSON)
   facts.seed =
-      static_cast<std::uint64_t>(top.integer("seed", 1, config::Spec{.min = 0, .max = 9.0e15}));
+      static_cast<std::uint64_t>(top.integer("seed", 1, config::Spec{.min = 0, .max = kMaxSeed}));
+  if (seed_override > static_cast<std::int64_t>(kMaxSeed)) {
+    throw config::ConfigError("--seed", std::to_string(seed_override) + " is outside [0, " +
+                                            config::format_double(kMaxSeed) + "]");
+  }
   if (seed_override >= 0) facts.seed = static_cast<std::uint64_t>(seed_override);
   s.duration = top.duration("duration_s", seconds_to_ns(10.0),
                             config::Spec{.unit = "s", .min = 0, .max = 1e6, .min_open = true});
@@ -70,6 +81,14 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   if (facts.period <= 0) controller_block.fail("period_s", "must be at least 1 ns");
   facts.steps = s.duration / facts.period;
   if (facts.steps < 1) top.fail("duration_s", "shorter than one control period");
+  if (s.duration % facts.period != 0) {
+    // Rounded down, as the trace's row count is defined (floor(duration / period)), and said.
+    const auto seconds = [](Nanoseconds t) { return config::format_double(ns_to_seconds(t)); };
+    context.warn("duration_s " + seconds(s.duration) +
+                 " s is not a multiple of controller.period_s " + seconds(facts.period) +
+                 " s: the run has " + std::to_string(facts.steps) + " steps (" +
+                 seconds(facts.steps * facts.period) + " s)");
+  }
 
   PlantFacts plant = builders.build_plant(top.child("plant"), facts.seed);
   facts.plant_model = plant.model;
@@ -116,7 +135,10 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   const config::Spec positive{.unit = "s", .min = 0.05, .max = 3600};
   s.timeouts.ready_s = timeouts.real("ready_s", s.timeouts.ready_s, positive);
   s.timeouts.step_s = timeouts.real("step_s", s.timeouts.step_s, positive);
-  s.timeouts.heartbeat_s = timeouts.real("heartbeat_s", s.timeouts.heartbeat_s, positive);
+  // Components send a heartbeat every 0.25 s (StatusReporter): a bound below two periods would
+  // fail a run for one late heartbeat.
+  s.timeouts.heartbeat_s = timeouts.real("heartbeat_s", s.timeouts.heartbeat_s,
+                                         config::Spec{.unit = "s", .min = 0.5, .max = 3600});
 
   context.check_unused(root);
   s.warnings = context.warnings();

@@ -10,6 +10,32 @@
 namespace indisim::test {
 namespace {
 
+// Runs a configuration that must be refused: exit 2 within `within_s` (nothing expanded or
+// started), the message parts in stderr, no summary.
+void expect_refused(const std::vector<std::string>& arguments,
+                    const std::vector<std::string>& message_parts, double within_s = 20) {
+  TempDir dir;
+  std::vector<std::string> full = arguments;
+  full.insert(full.end(), {"--out", (dir / "run").string()});
+  const auto started = std::chrono::steady_clock::now();
+  const auto run = run_indisim(full, dir.path(), 60);
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(run.exit_code, 2) << run.standard_error;
+  EXPECT_LE(took_s, within_s) << "refusing took " << took_s << " s";
+  for (const auto& part : message_parts) {
+    EXPECT_NE(run.standard_error.find(part), std::string::npos)
+        << "'" << part << "' not in: " << run.standard_error.substr(0, 2000);
+  }
+  EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));
+}
+
+std::vector<std::string> run_linear(const std::vector<std::string>& extra) {
+  std::vector<std::string> arguments{"run", scenario_path("linear_siso"), "--mode", "inprocess"};
+  arguments.insert(arguments.end(), extra.begin(), extra.end());
+  return arguments;
+}
+
 // A control period shorter than the plant's truth grid can represent (3 grid intervals of at
 // least 1 ns each) is refused before anything starts, naming the key and the bound.
 TEST(Hardening, ControlPeriodBelowTheTruthGridIsRejected) {
@@ -55,6 +81,115 @@ TEST(Hardening, ResumeOfAnEmptyOrForeignResultStoreIsRefusedAndLeavesIt) {
     EXPECT_TRUE(read_text(out / "results.sqlite") == content) << "the store was overwritten";
     EXPECT_FALSE(fs::exists(out / "results.csv"));
   }
+}
+
+// A scenario name is a name: a path in it would put the outputs (and the removal of old ones)
+// outside out/.
+TEST(Hardening, ScenarioNameThatIsAPathIsRejected) {
+  for (const char* name : {"name=../../x", "name=/tmp/x", "name=..", "name=a/b"})
+    expect_refused(run_linear({"--set", name}), {"name", "not a name"});
+}
+
+// A key given twice in one mapping is an error naming it (YAML forbids it; yaml-cpp would let
+// the first win silently).
+TEST(Hardening, DuplicateKeyIsRejectedWithItsPath) {
+  TempDir dir;
+  const auto file = dir / "dup.yaml";
+  std::ofstream(file) << "include: [" << scenario_path("linear_siso") << "]\n"
+                      << "controller:\n  period_s: 0.01\n  period_s: 0.02\n";
+  expect_refused({"run", file.string()}, {"controller.period_s", "duplicate"});
+}
+
+// A duration that is not a whole number of control periods runs floor(duration / period) steps
+// (the trace's definition) and says so in summary.json's warnings.
+TEST(Hardening, DurationNotAMultipleOfThePeriodIsRoundedDownWithAWarning) {
+  TempDir dir;
+  const auto run = run_scenario(scenario_path("linear_siso"), dir / "run",
+                                {"--mode", "inprocess", "--set", "duration_s=0.015"}, 60);
+  ASSERT_EQ(run.exit_code, 0) << run.standard_error;
+  const std::string summary = read_text(dir / "run" / "summary.json");
+  EXPECT_EQ(json_raw_field(summary, "steps"), "1");
+  EXPECT_NE(summary.find("not a multiple of controller.period_s"), std::string::npos) << summary;
+}
+
+// A heartbeat timeout shorter than two heartbeat periods (0.25 s each) would fail every run: it
+// is refused, naming the key.
+TEST(Hardening, HeartbeatTimeoutBelowTwoHeartbeatsIsRejected) {
+  expect_refused(run_linear({"--set", "timeouts.heartbeat_s=0.2"}), {"timeouts.heartbeat_s"});
+}
+
+// A pace so slow that one control step outlasts the step timeout would be taken for a stall: it
+// is refused, saying the least pace that works.
+TEST(Hardening, PaceTooSlowForTheStepTimeoutIsRejected) {
+  expect_refused(run_linear({"--pace", "0.001"}), {"--pace", "timeouts.step_s"});
+}
+
+// A seed outside the range seeds have in the scenario is refused before anything starts.
+TEST(Hardening, SeedOutOfRangeIsRejectedUpFront) {
+  expect_refused(run_linear({"--seed", "99999999999999999"}), {"--seed"});
+}
+
+// A list where a name is expected, and a directory given as the scenario, are configuration
+// errors naming the key or the file (exit 2), not raw library messages.
+TEST(Hardening, NonScalarValueOrDirectoryIsAConfigurationError) {
+  expect_refused(run_linear({"--set", "sensors.profile=[a]"}), {"sensors.profile"});
+  expect_refused(run_linear({"--set", "swaps=[{t_s: 1, to: [x]}]"}), {"swaps[0].to"});
+  TempDir dir;
+  expect_refused({"run", dir.path().string()}, {"is a directory"});
+}
+
+// Ten levels of aliases, each mapping ten keys to the previous (10^10 nodes once expanded), in a
+// --set value or in an included file; thirteen files each including the next four times
+// (4^12 reads); a file of megabytes: each is refused in seconds, saying which bound it exceeds.
+std::string alias_bomb() {
+  const auto level = [](int n, const std::string& value) {
+    std::string text = "a" + std::to_string(n) + ": &a" + std::to_string(n) + " {";
+    for (int i = 0; i < 10; ++i) text += (i ? ", k" : "k") + std::to_string(i) + ": " + value;
+    return text + "}";
+  };
+  std::string text = "{" + level(0, "1");
+  for (int n = 1; n <= 10; ++n) text += ", " + level(n, "*a" + std::to_string(n - 1));
+  return text + "}";
+}
+
+TEST(Hardening, AliasBombInASetValueIsRejected) {
+  expect_refused(run_linear({"--set", "plant.F=" + alias_bomb()}), {"plant.F", "aliases"});
+}
+
+TEST(Hardening, AliasBombInAnIncludedFileIsRejected) {
+  TempDir dir;
+  std::ofstream(dir / "bomb.yaml") << "bomb: " << alias_bomb() << "\n";
+  const auto file = dir / "scenario.yaml";
+  std::ofstream(file) << "include: [" << scenario_path("linear_siso") << ", bomb.yaml]\n";
+  expect_refused({"run", file.string()}, {"expands to more than"});
+}
+
+TEST(Hardening, IncludeFanOutIsBounded) {
+  TempDir dir;
+  for (int i = 0; i < 13; ++i) {
+    std::ofstream out(dir / ("part" + std::to_string(i) + ".yaml"));
+    if (i < 12) {
+      const std::string next = "part" + std::to_string(i + 1) + ".yaml";
+      out << "include: [" << next << ", " << next << ", " << next << ", " << next << "]\n";
+    }
+    out << "description: part " << i << "\n";
+  }
+  const auto file = dir / "scenario.yaml";
+  std::ofstream(file) << "include: [" << scenario_path("linear_siso") << ", part0.yaml]\n";
+  expect_refused({"run", file.string()}, {"files included in total"});
+}
+
+TEST(Hardening, HugeConfigurationFileIsRejected) {
+  TempDir dir;
+  {
+    std::ofstream out(dir / "huge.yaml");
+    out << "description: [";
+    for (int i = 0; i < 1'500'000; ++i) out << "1, ";
+    out << "1]\n";
+  }
+  const auto file = dir / "scenario.yaml";
+  std::ofstream(file) << "include: [" << scenario_path("linear_siso") << ", huge.yaml]\n";
+  expect_refused({"run", file.string()}, {"huge.yaml", "larger than"});
 }
 
 // A small tmpfs of its own (needs root, as the test suite runs; skipped otherwise), unmounted and
