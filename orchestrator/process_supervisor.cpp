@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -73,6 +74,20 @@ std::optional<std::string> ProcessSupervisor::check() {
     return child.name + " process exited";
   }
   return std::nullopt;
+}
+
+bool ProcessSupervisor::kill_hung(const std::vector<std::string>& names) {
+  bool killed = false;
+  for (auto& child : children_) {
+    if (!child.running || std::find(names.begin(), names.end(), child.name) == names.end())
+      continue;
+    kill(child.pid, SIGKILL);
+    waitpid(child.pid, nullptr, 0);
+    child.running = false;
+    killed = true;
+  }
+  if (killed) abnormal_exit_ = death_reported_ = true;
+  return killed;
 }
 
 void ProcessSupervisor::stop_all(double grace_s) {

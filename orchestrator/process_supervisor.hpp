@@ -32,6 +32,10 @@ class ProcessSupervisor {
   /// what is left and, kTerminateGrace_s later, SIGKILL. Once check() reported a death the others
   /// were not told (OrchestratorNode::abandon), so they get SIGTERM at once.
   void stop_all(double grace_s);
+  /// SIGKILLs the children named `names` (hung: a SIGTERM would wait for a process that cannot
+  /// act on it) and reaps them; the others then get SIGTERM at once from stop_all(). True when
+  /// one was killed.
+  bool kill_hung(const std::vector<std::string>& names);
   /// True when a child ended abnormally (killed by a signal): its shared memory may be left behind.
   bool any_abnormal_exit() const { return abnormal_exit_; }
   std::vector<pid_t> pids() const;

@@ -221,6 +221,13 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
       finished = true;
     }
   }
+  // A hung component is killed at once, and the run then ends as if it had died: waiting for the
+  // usual shutdown would only wait for a process that cannot act.
+  std::vector<std::string> hung;  // as the supervisor names its children
+  for (const auto& name : result.unresponsive)
+    hung.push_back(controller_of_component(name) == kMainController ? std::string(kMainController)
+                                                                    : name);
+  if (!component_died && supervisor.kill_hung(hung)) component_died = true;
   if (component_died) {
     // Not told over DDS (OrchestratorNode::abandon says why), the others are terminated. Nor are
     // this process's DDS entities deleted: that sends to every matched peer, the dead one too, and

@@ -82,7 +82,10 @@ struct RunResult {
   // written, "<name>_<unit>" -> value in that unit; empty when it declares none.
   std::vector<std::pair<std::string, double>> controller;
   std::vector<SwapRecord> swaps;
-  std::vector<JoinRecord> joins;                      // controllers hot-plugged mid-run
+  std::vector<JoinRecord> joins;  // controllers hot-plugged mid-run
+  /// Components whose heartbeat fell silent (a hang): their processes are killed at once. Not in
+  /// summary.json (the reason names them).
+  std::vector<std::string> unresponsive;
   std::map<std::string, std::string> standbys;        // standby -> "shadowing" | "not ready" ...
   std::map<std::string, ComponentCounters> lockstep;  // component -> counters
   std::vector<std::string> warnings;

@@ -1,5 +1,7 @@
 #include "orchestrator/run_watchdog.hpp"
 
+#include <vector>
+
 #include "common/component_names.hpp"
 #include "common/config.hpp"
 
@@ -61,18 +63,33 @@ std::string RunWatchdog::not_ready() const {
 std::optional<std::string> RunWatchdog::stalled(Clock::time_point now, const std::string& in_charge,
                                                 const std::string& waiting_for,
                                                 std::int64_t next_row) const {
-  for (const auto& [name, seen] : components_) {
-    if (controller_of_component(name) && name != in_charge) continue;
-    if (seen.heard && seconds_between(seen.last_heard, now) > timeouts_.heartbeat_s) {
-      return name + " stopped answering (no heartbeat for " +
-             config::format_double(timeouts_.heartbeat_s) + " s)";
-    }
+  // Every silent component is named: a network cut silences several at once, and naming the
+  // first would blame one of them.
+  const std::vector<std::string> silent = this->silent(now, in_charge);
+  const std::string silence =
+      " (no heartbeat for " + config::format_double(timeouts_.heartbeat_s) + " s)";
+  if (silent.size() == 1) return silent.front() + " stopped answering" + silence;
+  if (silent.size() > 1) {
+    std::string names;
+    for (const auto& name : silent) names += (names.empty() ? "" : ", ") + name;
+    return "contact lost with " + std::to_string(silent.size()) + " components: " + names + silence;
   }
   if (seconds_between(last_progress_, now) > timeouts_.step_s) {
     return waiting_for + " stopped answering at step " + std::to_string(next_row) +
            " (no progress for " + config::format_double(timeouts_.step_s) + " s)";
   }
   return std::nullopt;
+}
+
+std::vector<std::string> RunWatchdog::silent(Clock::time_point now,
+                                             const std::string& in_charge) const {
+  std::vector<std::string> out;
+  for (const auto& [name, seen] : components_) {
+    if (controller_of_component(name) && name != in_charge) continue;
+    if (seen.heard && seconds_between(seen.last_heard, now) > timeouts_.heartbeat_s)
+      out.push_back(name);
+  }
+  return out;
 }
 
 std::map<std::string, ComponentCounters> RunWatchdog::counters() const {

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "idl/ComponentStatus.h"
 #include "orchestrator/run_result.hpp"
@@ -44,6 +45,8 @@ class RunWatchdog {
   /// whose frame row `next_row` waits for.
   std::optional<std::string> stalled(Clock::time_point now, const std::string& in_charge,
                                      const std::string& waiting_for, std::int64_t next_row) const;
+  /// The components silent for more than heartbeat_s (a controller only while `in_charge`).
+  std::vector<std::string> silent(Clock::time_point now, const std::string& in_charge) const;
   /// The last counters each component that was heard reported.
   std::map<std::string, ComponentCounters> counters() const;
 

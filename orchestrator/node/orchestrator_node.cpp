@@ -419,12 +419,14 @@ std::vector<std::pair<dds::RunKey, RunResult>> OrchestratorNode::poll() {
         finish(run, RunStatus::failed, run.watchdog.not_ready());
       }
     } else if (run.phase == ActiveRun::Phase::running) {
-      const auto reason = run.watchdog.stalled(
-          now, controller_component(run.schedule.active_at(run.rows.next_row())),
-          run.rows.waiting_for(run.schedule), run.rows.next_row());
-      if (reason)
+      const std::string in_charge =
+          controller_component(run.schedule.active_at(run.rows.next_row()));
+      const auto reason = run.watchdog.stalled(now, in_charge, run.rows.waiting_for(run.schedule),
+                                               run.rows.next_row());
+      if (reason) {
+        run.result.unresponsive = run.watchdog.silent(now, in_charge);
         finish(run, RunStatus::failed, *reason);
-      else if (run.spec.pace > 0)
+      } else if (run.spec.pace > 0)
         grant(run);
     }
     if (run.phase == ActiveRun::Phase::ending) {

@@ -192,6 +192,32 @@ TEST(Hardening, HugeConfigurationFileIsRejected) {
   expect_refused({"run", file.string()}, {"huge.yaml", "larger than"});
 }
 
+// A component that hangs (SIGSTOP: it cannot act on a SIGTERM) is named and killed at once: the
+// run ends failed within timeouts.heartbeat_s (2.5 s) + 1 s of the stop, and the stopped process
+// is gone.
+TEST(Hardening, HungComponentIsKilledAtOnce) {
+  TempDir dir;
+  fs::create_directories(dir / "run");
+  IndisimProcess run({"run", scenario_path("linear_siso"), "--out", (dir / "run").string(),
+                      "--mode", "processes", "--set", "duration_s=300"},
+                     dir / "run");
+  const pid_t sensors = wait_for_child(run.pid(), "node sensors", 20);
+  ASSERT_GT(sensors, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  ASSERT_TRUE(run.running()) << run.standard_error();
+  const auto stopped_at = std::chrono::steady_clock::now();
+  ASSERT_EQ(kill(sensors, SIGSTOP), 0);
+  const int exit_code = run.wait(30);
+  const double ended_after_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
+  EXPECT_EQ(exit_code, 1) << run.standard_error();
+  EXPECT_LE(ended_after_s, 2.5 + 1.0) << "the run ended " << ended_after_s << " s after the stop";
+  const std::string summary = read_text(dir / "run" / "summary.json");
+  EXPECT_NE(json_string_field(summary, "reason").find("sensors"), std::string::npos) << summary;
+  EXPECT_FALSE(alive(sensors)) << "the hung process is left";
+  if (alive(sensors)) kill(sensors, SIGKILL);
+}
+
 // A small tmpfs of its own (needs root, as the test suite runs; skipped otherwise), unmounted and
 // removed with the directory.
 class SmallDisk {
