@@ -107,19 +107,30 @@ void PlantComponent::on_grant(PlantRun& run, const StepGrant& grant) {
   run.schedule = dds::schedule_of(grant.schedule());
 }
 
-void PlantComponent::step(const dds::RunKey&, PlantRun& run, const ActuatorCommands& commands,
+void PlantComponent::step(const dds::RunKey& key, PlantRun& run, const ActuatorCommands& commands,
                           const ActuatorCommand& command) {
   const std::string& controller = commands.controller();
   const std::int64_t expected = run.next_frame - 1;
+  // In lockstep the controller in charge sends exactly one command per step, the one expected
+  // next: any other command under its name, or a second one for a step, comes from a writer that
+  // is not the run's controller (a forged or stray sample). Taking it would change the numbers
+  // silently, so the run fails.
+  const auto unexpected = [&](const std::string& what) {
+    ++run.counters.out_of_order;
+    node_.fail(key, run, expected, expected * run.period,
+               "unexpected writer on actuator_commands: " + what + " (controller " + controller +
+                   ", step " + std::to_string(command.step()) + ", expected " +
+                   std::to_string(expected) + ")");
+  };
   if (command.step() != expected || command.values().size() != run.command.size()) {
     // Standbys that joined late may lag; only the active controller's stray commands break
     // lockstep.
-    if (controller == run.schedule.active_at(command.step())) ++run.counters.out_of_order;
+    if (controller == run.schedule.active_at(command.step())) unexpected("a command out of step");
     return;
   }
   PlantRun::Pending& pending = run.pending[controller];
   if (pending.step == expected) {
-    ++run.counters.out_of_order;  // a second command for the same step
+    unexpected("a second command for a step");
     return;
   }
   pending.step = expected;

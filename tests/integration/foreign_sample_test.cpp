@@ -126,5 +126,47 @@ TEST(Isolation, FramesOfAnotherSessionOrRunAreCountedAsForeign) {
   EXPECT_TRUE(read_text(dir / "intruded" / "trace.csv") == read_text(dir / "alone" / "trace.csv"));
 }
 
+// A program that is not a controller of the run writes actuator_commands with the run's own
+// session, run and the controller's name, for a step the plant does not expect: the plant refuses
+// to take it and the run ends failed ("unexpected writer on actuator_commands", exit 1) instead of
+// completing with numbers the intruder changed.
+TEST(Isolation, ForgedCommandWithTheRunsKeyFailsTheRun) {
+  TempDir dir;
+  fs::create_directories(dir / "forged");
+  IndisimProcess run({"run", scenario_path("linear_siso"), "--out", (dir / "forged").string(),
+                      "--mode", "processes", "--set", "duration_s=5", "--pace", "1"},
+                     dir / "forged");
+  const std::string run_id = wait_for_run_id(dir / "forged" / "stdout.txt", 20);
+  const auto key = dds::parse_run_id(run_id);
+  ASSERT_TRUE(key.has_value()) << run_id;
+  {
+    dds::Participant intruder({0, key->session, "intruder"});
+    dds::Writer<ActuatorCommands> commands(intruder, intruder.topic<ActuatorCommandsPubSubType>(),
+                                           "step");
+    for (int i = 0; i < 1000 && commands.matched_readers() < 2; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_GE(commands.matched_readers(), 2);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_TRUE(run.running());
+    ActuatorCommands forged;
+    forged.session(key->session);
+    forged.controller("controller");
+    ActuatorCommand& entry = forged.entries().emplace_back();
+    entry.run(key->run);
+    entry.step(5);  // long consumed: the run is paced to real time and 0.5 s in
+    entry.t_sample_ns(50'000'000);
+    entry.values({5.0});
+    commands.write(forged);
+    EXPECT_EQ(commands.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)),
+              ReturnCode_t::RETCODE_OK);
+  }
+  EXPECT_EQ(run.wait(60), 1) << run.standard_output() << run.standard_error();
+  const std::string summary = read_text(dir / "forged" / "summary.json");
+  EXPECT_EQ(json_string_field(summary, "status"), "failed") << summary;
+  EXPECT_NE(json_string_field(summary, "reason").find("unexpected writer on actuator_commands"),
+            std::string::npos)
+      << summary;
+}
+
 }  // namespace
 }  // namespace indisim::test
