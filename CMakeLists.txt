@@ -28,6 +28,8 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 # Where the shipped configuration (profiles, QoS, scenarios) lives for this build tree.
 set(INDISIM_CONFIG_DIR ${CMAKE_SOURCE_DIR}/config)

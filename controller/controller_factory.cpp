@@ -1,8 +1,10 @@
 #include "controller/controller_factory.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "controller/controller_registry.hpp"
+#include "controller/plugin_loader.hpp"
 
 namespace indisim::controller {
 namespace {
@@ -32,6 +34,24 @@ std::set<std::string> keys_of_other_types(const std::string& plant_model, const 
   return keys;
 }
 
+// The block's type selects a plug-in: the type its library registers (controller/plugin.hpp), which
+// must control this plant model.
+const RegisteredController& plugin_of(const config::ParamReader& block,
+                                      const std::string& plant_model) {
+  const std::string library = block.text("library", "");
+  if (library.empty()) block.fail("library", "type plugin needs the path of its library");
+  try {
+    const RegisteredController& entry = load_controller_plugin(library);
+    if (entry.plant_model != plant_model) {
+      block.fail("library", library + ": its type " + entry.type + " controls plant.model " +
+                                entry.plant_model + ", not " + plant_model);
+    }
+    return entry;
+  } catch (const PluginError& error) {
+    block.fail("library", library + ": " + error.what());
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> controller_type_names(const std::string& plant_model) {
@@ -47,20 +67,30 @@ std::unique_ptr<Controller> build_controller(const config::ParamReader& block,
                                              const ControllerContext& context) {
   const auto names = controller_type_names(plant_model);
   if (names.empty()) block.fail("type", "no controller exists for plant.model " + plant_model);
-  const std::string type = block.text("type", names.front(), names);
-  block.context().tolerate(block.path(), keys_of_other_types(plant_model, type, block.path()),
-                           block.path() + ".type " + type);
-  for (const auto& entry : registry()) {
-    if (entry.plant_model != plant_model || entry.type != type) continue;
-    try {
-      return entry.build(block, context);
-    } catch (const KeyError& error) {
-      throw config::ConfigError(block.key_path(error.key()), error.reason());
-    } catch (const std::invalid_argument& error) {
-      throw config::ConfigError(block.path(), error.what());
-    }
+  auto choices = names;
+  choices.push_back(kPluginType);
+  const std::string type = block.text("type", names.front(), choices);
+  auto other_keys = keys_of_other_types(plant_model, type, block.path());
+  if (type != kPluginType) other_keys.insert("library");
+  block.context().tolerate(block.path(), other_keys, block.path() + ".type " + type);
+  const RegisteredController* selected = nullptr;
+  if (type == kPluginType) {
+    selected = &plugin_of(block, plant_model);
+  } else {
+    const auto& entries = registry();
+    const auto found = std::find_if(entries.begin(), entries.end(), [&](const auto& entry) {
+      return entry.plant_model == plant_model && entry.type == type;
+    });
+    if (found != entries.end()) selected = &*found;
   }
-  block.fail("type", "unknown controller type " + type);
+  if (selected == nullptr) block.fail("type", "unknown controller type " + type);
+  try {
+    return selected->build(block, context);
+  } catch (const KeyError& error) {
+    throw config::ConfigError(block.key_path(error.key()), error.reason());
+  } catch (const std::invalid_argument& error) {
+    throw config::ConfigError(block.path(), error.what());
+  }
 }
 
 }  // namespace indisim::controller

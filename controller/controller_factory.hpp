@@ -2,9 +2,11 @@
 // the vehicles' folders (controller_registry.hpp).
 //
 // Keys read here: `type` (which controllers exist depends on plant.model; the first registered type
-// is the default). The remaining keys belong to the type; keys that only another type of the same
-// plant uses are ignored with a warning (errors when given with --set). `controller.period_s` is
-// the scenario's control period, read by the scenario loader.
+// is the default), and with `type: plugin` the plug-in library's path `library`
+// (controller/plugin.hpp; the scenario composition has made a relative path absolute). The
+// remaining keys belong to the type; keys that only another type of the same plant uses are ignored
+// with a warning (errors when given with --set). `controller.period_s` is the scenario's control
+// period, read by the scenario loader.
 #pragma once
 
 #include <memory>
@@ -15,6 +17,9 @@
 #include "controller/controller.hpp"
 
 namespace indisim::controller {
+
+/// The `type` of a block whose controller comes from a plug-in library (`library`).
+inline constexpr const char* kPluginType = "plugin";
 
 /// Controller types available for a plant model, in registration order.
 std::vector<std::string> controller_type_names(const std::string& plant_model);

@@ -37,3 +37,9 @@ add_executable(indisim
 )
 target_link_libraries(indisim PRIVATE
   indisim_orchestrator indisim_analyze_command indisim_batch CLI11::CLI11 spdlog::spdlog)
+# The executable exports the code of the controller SDK's headers, which the controller plug-ins it
+# loads use (controller/CMakeLists.txt, docs/PLUGINS.md), and only that.
+set(sdk_symbols ${CMAKE_SOURCE_DIR}/controller/sdk_symbols.list)
+target_link_options(indisim PRIVATE "LINKER:--dynamic-list=${sdk_symbols}")
+set_target_properties(indisim PROPERTIES LINK_DEPENDS ${sdk_symbols})
+install(TARGETS indisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -132,6 +132,7 @@ YAML::Node load_with_includes(const fs::path& file, const std::string& key_path,
         key_path, "more than " + std::to_string(kMaxIncludedFiles) + " files included in total");
   }
   YAML::Node own = read_yaml_file(file, key_path);
+  resolve_library_paths(own, file.parent_path());
   YAML::Node result(YAML::NodeType::Map);
   if (own["include"]) {
     const YAML::Node includes = own["include"];
@@ -176,6 +177,20 @@ void collect_leaf_paths(const YAML::Node& node, const std::string& path,
 }
 
 }  // namespace
+
+void resolve_library_paths(YAML::Node& document, const fs::path& directory) {
+  const auto resolve = [&](YAML::Node block) {
+    if (!block.IsMap() || !block["library"] || !block["library"].IsScalar()) return;
+    const fs::path library = block["library"].Scalar();
+    if (library.empty() || library.is_absolute()) return;
+    block["library"] = fs::absolute(directory / library).lexically_normal().string();
+  };
+  if (!document.IsMap()) return;
+  if (document["controller"]) resolve(document["controller"]);
+  if (document["controllers"] && document["controllers"].IsMap()) {
+    for (const auto& item : document["controllers"]) resolve(item.second);
+  }
+}
 
 void apply_override(YAML::Node& root, const std::string& assignment, config::LoadContext& context) {
   const auto equals = assignment.find('=');
@@ -222,6 +237,8 @@ YAML::Node resolve_scenario_file(const fs::path& file, const std::vector<std::st
   int files_read = 0;
   YAML::Node root = load_with_includes(file, "", 0, files_read);
   for (const auto& assignment : overrides) apply_override(root, assignment, context);
+  // What the files named is absolute by now: this resolves the --set values.
+  resolve_library_paths(root, file.parent_path());
   if (!root["name"]) root["name"] = file.stem().string();
   const YAML::Node sensors = root["sensors"];
   if (sensors && sensors.IsMap() && sensors["profile"]) {

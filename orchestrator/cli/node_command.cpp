@@ -3,6 +3,7 @@
 // host offering batch lanes.
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <thread>
@@ -14,6 +15,7 @@
 #include "orchestrator/cli/commands.hpp"
 #include "orchestrator/node_driver.hpp"
 #include "plant/node/plant_node.hpp"
+#include "scenario/composition.hpp"
 #include "sensors/node/sensors_node.hpp"
 
 namespace indisim::cli {
@@ -114,6 +116,15 @@ void register_node_command(CLI::App& app, int& exit_code) {
       std::ifstream in(*controller_file);
       options->controller_yaml.assign(std::istreambuf_iterator<char>(in),
                                       std::istreambuf_iterator<char>());
+      // A plug-in library named relative to the file is found from the file, as in a scenario.
+      try {
+        YAML::Node document = YAML::Load(options->controller_yaml);
+        scenario::resolve_library_paths(document,
+                                        std::filesystem::path(*controller_file).parent_path());
+        options->controller_yaml = scenario::emit_yaml(document);
+      } catch (const YAML::Exception&) {
+        // Left as read: the node reports the file's syntax error when it configures.
+      }
     }
     if (!join->empty()) {
       const auto key = dds::parse_run_id(*join);

@@ -9,7 +9,21 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     failure_test.cpp
     lockstep_test.cpp
     evtol_integration_test.cpp
+    plugin_test.cpp
   LIBS Eigen3::Eigen)
+# Two libraries that are no usable controller plug-in (plugin_test.cpp): one without the
+# registration, one registered for another ABI version.
+add_library(plugin_no_registration MODULE plugin_fixtures/no_registration.cpp)
+add_library(plugin_other_abi MODULE plugin_fixtures/other_abi.cpp)
+target_link_libraries(plugin_other_abi PRIVATE indisim_controller_sdk)
+add_dependencies(integration_test plugin_no_registration plugin_other_abi)
+# The plug-in test installs this build tree and builds examples/controller_plugin against it.
+target_compile_definitions(integration_test PRIVATE
+  INDISIM_CMAKE="${CMAKE_COMMAND}"
+  INDISIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  INDISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  INDISIM_PLUGIN_NO_REGISTRATION="$<TARGET_FILE:plugin_no_registration>"
+  INDISIM_PLUGIN_OTHER_ABI="$<TARGET_FILE:plugin_other_abi>")
 # A test program with its own participant writing into a run's partition (isolation counters).
 indisim_add_test(NAME foreign_sample_test LABEL integration SERIAL TIMEOUT 180
   SOURCES foreign_sample_test.cpp
