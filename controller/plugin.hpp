@@ -14,8 +14,9 @@
 // What crosses the boundary is C++ (std::string, Eigen matrices, yaml-cpp nodes, ParamReader,
 // exceptions), so there is one copy of each: the plug-in takes the code of ParamReader and
 // SignalLayout from the indisim executable that loads it (which exports those symbols,
-// controller/sdk_symbols.list), and yaml-cpp and the C++ runtime from the same shared libraries. kPluginAbiVersion guards the layouts: the
-// loader reads it first, through a plain C symbol, and refuses a library built for another one.
+// controller/sdk_symbols.list), and yaml-cpp and the C++ runtime from the same shared libraries.
+// kPluginAbiVersion guards the layouts: the loader reads it first, through a plain C symbol, and
+// refuses a library built for another one.
 #pragma once
 
 #include <cstdint>
