@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "common/component_names.hpp"
 #include "controller/controller_factory.hpp"
 #include "orchestrator/component_builders.hpp"
 #include "orchestrator/trace_writer.hpp"
@@ -162,10 +163,12 @@ void BM_TraceRowCitation(benchmark::State& state) {
   const std::vector<double> reference(s.facts.references.size(), 0.1);
   const std::vector<std::uint8_t> stale(truth.size(), 0);
   const std::vector<double> command(s.facts.actuators.size(), 0.01);
+  const std::string in_charge(kMainController);
   std::int64_t k = 0;
   for (auto _ : state) {
     truth[0] += 1e-3;  // values of full precision, as a run's are
-    writer.write_row(k++ * s.facts.period, truth, reference, truth, stale, command);
+    writer.write_row(k++ * s.facts.period, truth, reference, truth, stale, command, {}, in_charge,
+                     {});
   }
   writer.close();
   std::filesystem::remove(file);

@@ -20,9 +20,9 @@ add_subdirectory(analysis)
 add_subdirectory(batch)
 
 # `indisim analyze`: the stability tools' command line.
-add_library(indisim_analyze_command STATIC cli/analyze_command.cpp)
+add_library(indisim_analyze_command STATIC cli/analyze_command.cpp cli/python_script.cpp)
 target_link_libraries(indisim_analyze_command PUBLIC indisim_analysis CLI11::CLI11)
-# Default location of scripts/plot_stability.py (overridable with --plot-script).
+# Where scripts/ is (scripts/plot_stability.py, plot_run.py; overridable with --plot-script).
 target_compile_definitions(indisim_analyze_command PRIVATE INDISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(indisim
@@ -31,6 +31,7 @@ add_executable(indisim
   cli/keys_command.cpp
   cli/main.cpp
   cli/node_command.cpp
+  cli/plot_command.cpp
   cli/report_command.cpp
   cli/run_command.cpp
   cli/swap_command.cpp

@@ -17,6 +17,8 @@ class Builders final : public scenario::ComponentBuilders {
     facts.model = setup.model_name;
     facts.truth = setup.model->truth_signals();
     facts.actuators = setup.model->actuators();
+    for (const auto& range : setup.model->actuator_ranges())
+      facts.actuator_ranges.emplace_back(range.min, range.max);
     Eigen::VectorXd y(static_cast<Eigen::Index>(facts.truth.size()));
     setup.model->outputs(0.0, setup.model->initial_state(), setup.model->initial_command(), y);
     facts.initial_truth.assign(y.data(), y.data() + y.size());

@@ -31,12 +31,27 @@ RowAssembler::RowAssembler(const scenario::Scenario& scenario,
       scorer_(scenario.facts.truth, scenario.facts.references, scenario.score_signals),
       slots_(window),
       reference_values_(scenario.facts.references.size()),
-      diagnostic_values_(scenario.trace_diagnostics.size()) {
+      diagnostic_values_(scenario.trace_diagnostics.size()),
+      recorded_(scenario.facts.standby_controllers.size(), 1) {
   const RunFacts& facts = scenario.facts;
   if (!trace_file.empty()) {
     trace_ = std::make_unique<TraceWriter>(trace_file, facts.truth, facts.references, facts.truth,
-                                           facts.actuators, scenario.trace_diagnostics);
+                                           facts.actuators, scenario.trace_diagnostics,
+                                           facts.standby_controllers);
   }
+}
+
+std::ptrdiff_t RowAssembler::standby_index(const std::string& name) const {
+  const auto& standbys = scenario_.facts.standby_controllers;
+  const auto found = std::find(standbys.begin(), standbys.end(), name);
+  return found == standbys.end() ? -1 : found - standbys.begin();
+}
+
+bool RowAssembler::leave_out(const std::string& name) {
+  const auto index = standby_index(name);
+  if (index < 0 || !recorded_[static_cast<std::size_t>(index)]) return false;
+  recorded_[static_cast<std::size_t>(index)] = 0;
+  return true;
 }
 
 RowAssembler::Slot* RowAssembler::slot_for(std::int64_t step) {
@@ -48,6 +63,9 @@ RowAssembler::Slot* RowAssembler::slot_for(std::int64_t step) {
     s.step = step;
     s.has_truth = s.has_measurement = s.has_command = false;
     s.crashed = false;
+    s.standby_commands.assign(recorded_.size() * scenario_.facts.actuators.size(),
+                              std::numeric_limits<double>::quiet_NaN());
+    s.has_standby.assign(recorded_.size(), 0);
   }
   return &s;
 }
@@ -81,25 +99,51 @@ bool RowAssembler::add_measurement(const MeasurementFrame& frame) {
   return true;
 }
 
-bool RowAssembler::add_command(const ActuatorCommand& command) {
+std::optional<bool> RowAssembler::add_command(const std::string& from, const std::string& in_charge,
+                                              const ActuatorCommand& command) {
+  const bool charge = from == in_charge;
+  const std::ptrdiff_t standby = standby_index(from);
+  const bool shadow = standby >= 0 && recorded_[static_cast<std::size_t>(standby)];
+  if (!charge && !shadow) return std::nullopt;
+  const std::size_t n = scenario_.facts.actuators.size();
   Slot* s = slot_for(command.step());
-  if (s == nullptr || s->has_command ||
-      command.values().size() != scenario_.facts.actuators.size()) {
+  if (s == nullptr || command.values().size() != n || (charge && s->has_command) ||
+      (shadow && s->has_standby[static_cast<std::size_t>(standby)])) {
     return false;
   }
-  s->command.assign(command.values().begin(), command.values().end());
-  s->diagnostic_names.assign(command.diagnostic_names().begin(), command.diagnostic_names().end());
-  s->diagnostic_values.assign(command.diagnostic_values().begin(),
-                              command.diagnostic_values().end());
-  s->has_command = true;
+  if (charge) {
+    s->command.assign(command.values().begin(), command.values().end());
+    s->diagnostic_names.assign(command.diagnostic_names().begin(),
+                               command.diagnostic_names().end());
+    s->diagnostic_values.assign(command.diagnostic_values().begin(),
+                                command.diagnostic_values().end());
+    s->in_charge = in_charge;
+    s->has_command = true;
+  }
+  if (shadow) {
+    const auto index = static_cast<std::size_t>(standby);
+    std::copy(command.values().begin(), command.values().end(),
+              s->standby_commands.begin() + static_cast<std::ptrdiff_t>(index * n));
+    s->has_standby[index] = 1;
+  }
   return true;
+}
+
+std::ptrdiff_t RowAssembler::missing_standby(const Slot& s) const {
+  for (std::size_t i = 0; i < recorded_.size(); ++i) {
+    if (recorded_[i] && !s.has_standby[i]) return static_cast<std::ptrdiff_t>(i);
+  }
+  return -1;
 }
 
 RowAssembler::Outcome RowAssembler::complete() {
   Outcome outcome;
   while (true) {
     Slot& s = slot(next_row_);
-    if (s.step != next_row_ || !s.has_truth || !s.has_measurement || !s.has_command) break;
+    if (s.step != next_row_ || !s.has_truth || !s.has_measurement || !s.has_command ||
+        missing_standby(s) >= 0) {
+      break;
+    }
     if (next_row_ > 0 && !same_bits(s.applied, previous_command_)) {
       outcome.end = Outcome::End::inconsistent;
       outcome.reason = "the plant applied another command over step " +
@@ -117,7 +161,7 @@ RowAssembler::Outcome RowAssembler::complete() {
             same ? s.diagnostic_values[i] : std::numeric_limits<double>::quiet_NaN();
       }
       trace_->write_row(t, s.truth, reference_values_, s.measured, s.stale, s.command,
-                        diagnostic_values_);
+                        diagnostic_values_, s.in_charge, s.standby_commands);
     }
     scorer_.add_row(s.truth, reference_values_);
     previous_command_ = s.command;
@@ -145,7 +189,10 @@ std::string RowAssembler::waiting_for(const SwapSchedule& schedule) const {
   const bool here = s.step == next_row_;
   if (!(here && s.has_truth)) return std::string(kPlantComponent);
   if (!(here && s.has_measurement)) return std::string(kSensorsComponent);
-  return controller_component(schedule.active_at(next_row_));
+  const std::ptrdiff_t standby = missing_standby(s);
+  if (!s.has_command || standby < 0) return controller_component(schedule.active_at(next_row_));
+  return controller_component(
+      scenario_.facts.standby_controllers[static_cast<std::size_t>(standby)]);
 }
 
 std::vector<std::pair<std::string, double>> RowAssembler::last_diagnostics() const {

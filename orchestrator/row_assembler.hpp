@@ -6,6 +6,9 @@
 // Frames wait in a window of slots from the next row on; the grant lookahead bounds how far ahead
 // of the next row a frame can be. A frame outside the window, a second one for a step, or one whose
 // size does not fit the run is refused (the caller counts it out of order).
+// A row also records which controller was in charge and, for every standby the scenario declares,
+// the command it computed for that step: a row waits for those too, except from a standby left out
+// (not ready at the start, failed or silent), whose columns are NaN from then on.
 // Each truth frame carries the command the plant applied over the period it ends: truth frame k+1
 // must hold row k's command, or the trace would record another command than the plant integrated;
 // complete() reports it (End::inconsistent).
@@ -14,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,15 +51,20 @@ class RowAssembler {
 
   bool add_truth(const TruthFrame& frame);
   bool add_measurement(const MeasurementFrame& frame);
-  /// The command of the controller in charge at the command's step.
-  bool add_command(const ActuatorCommand& command);
+  /// A command computed by controller `from` while `in_charge` is in charge at its step; nullopt
+  /// when the trace does not record it (neither in charge nor a standby it waits for).
+  std::optional<bool> add_command(const std::string& from, const std::string& in_charge,
+                                  const ActuatorCommand& command);
+  /// Rows from next_row() on no longer wait for standby `name`'s commands; false when they did
+  /// not wait for it already.
+  bool leave_out(const std::string& name);
   /// Scores and writes every row whose frames are all in, in step order, until the run is over.
   Outcome complete();
 
   /// The next row to write (= rows written).
   std::int64_t next_row() const { return next_row_; }
-  /// Which component's frame row next_row() waits for: "plant", "sensors" or the controller in
-  /// charge at that step.
+  /// Which component's frame row next_row() waits for: "plant", "sensors", the controller in
+  /// charge at that step or a standby.
   std::string waiting_for(const SwapSchedule& schedule) const;
   /// The diagnostic outputs that came with the command of the last row written.
   std::vector<std::pair<std::string, double>> last_diagnostics() const;
@@ -69,7 +78,10 @@ class RowAssembler {
     bool has_truth = false, has_measurement = false, has_command = false;
     bool crashed = false;
     std::string crash_reason;
+    std::string in_charge;
     std::vector<double> truth, measured, command, applied;
+    std::vector<double> standby_commands;   // standby by standby, NaN until it came
+    std::vector<std::uint8_t> has_standby;  // per standby
     std::vector<std::uint8_t> stale;
     std::vector<std::string> diagnostic_names;  // of the command's controller, "<name>_<unit>"
     std::vector<double> diagnostic_values;
@@ -80,6 +92,10 @@ class RowAssembler {
   }
   /// The slot of `step` when it is inside the window (emptied when it held an older step).
   Slot* slot_for(std::int64_t step);
+  /// The index of standby `name` in scenario.facts.standby_controllers, or -1.
+  std::ptrdiff_t standby_index(const std::string& name) const;
+  /// The first standby whose command the slot still waits for, or -1.
+  std::ptrdiff_t missing_standby(const Slot& s) const;
 
   const scenario::Scenario& scenario_;
   scenario::ReferenceGenerator reference_;
@@ -89,6 +105,7 @@ class RowAssembler {
   std::vector<double> reference_values_;
   std::vector<double> diagnostic_values_;  // trace.diagnostics columns of the row being written
   std::vector<double> previous_command_;   // the command of row next_row - 1
+  std::vector<std::uint8_t> recorded_;     // per standby: rows wait for its commands
   std::int64_t next_row_ = 0;
 };
 

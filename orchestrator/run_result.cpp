@@ -115,6 +115,29 @@ std::string RunResult::to_json() const {
     out += " }";
   }
   out += joins.empty() ? "],\n" : " ],\n";
+  auto signal_list = [](const std::vector<TraceSignal>& list,
+                        const std::vector<std::pair<double, double>>* ranges) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      text += (i ? ",\n      " : "\n      ") + std::string("{ \"name\": ") +
+              json_string(list[i].name) + ", \"unit\": " + json_string(list[i].unit) +
+              ", \"column\": " + json_string(list[i].column);
+      if (ranges != nullptr && i < ranges->size()) {
+        text += ", \"min\": " + json_number((*ranges)[i].first) +
+                ", \"max\": " + json_number((*ranges)[i].second);
+      }
+      text += " }";
+    }
+    return text + (list.empty() ? "]" : "\n    ]");
+  };
+  out += "  \"signals\": {\n";
+  out += "    \"truth\": " + signal_list(signals.truth, nullptr) + ",\n";
+  out += "    \"references\": " + signal_list(signals.references, nullptr) + ",\n";
+  out += "    \"score\": [";
+  for (std::size_t i = 0; i < signals.score.size(); ++i)
+    out += (i ? ", " : "") + json_string(signals.score[i]);
+  out += "],\n";
+  out += "    \"actuators\": " + signal_list(signals.actuators, &signals.ranges) + "\n  },\n";
   out += "  \"standbys\": {";
   std::size_t standby_index = 0;
   for (const auto& [name, state] : standbys) {

@@ -61,6 +61,22 @@ struct JoinRecord {
   std::string file;        // where the run records that block, relative to the run directory
 };
 
+/// A signal of the trace: its name, unit (as in column names) and trace column.
+struct TraceSignal {
+  std::string name;
+  std::string unit;
+  std::string column;
+};
+
+/// What the trace's columns are, so that a reader (indisim plot) needs no vehicle knowledge.
+struct TraceSignals {
+  std::vector<TraceSignal> truth;                 // column <sig>_<unit>
+  std::vector<TraceSignal> references;            // column <sig>_ref_<unit>
+  std::vector<std::string> score;                 // score.signals
+  std::vector<TraceSignal> actuators;             // column <act>_cmd_<unit>
+  std::vector<std::pair<double, double>> ranges;  // per actuator its travel {min, max}
+};
+
 struct RunResult {
   RunStatus status = RunStatus::failed;
   std::string reason;
@@ -83,6 +99,7 @@ struct RunResult {
   std::vector<std::pair<std::string, double>> controller;
   std::vector<SwapRecord> swaps;
   std::vector<JoinRecord> joins;  // controllers hot-plugged mid-run
+  TraceSignals signals;
   /// Components whose heartbeat fell silent (a hang): their processes are killed at once. Not in
   /// summary.json (the reason names them).
   std::vector<std::string> unresponsive;

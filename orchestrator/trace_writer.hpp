@@ -1,9 +1,10 @@
 // trace.csv (docs/reference/outputs.md): row k holds the truth, measurement and reference at t_k
 // and the command computed at t_k and held on [t_k, t_k+1). Column `t` is printed exactly from ns
 // with 9 decimals; then <sig> (truth), <sig>_ref, <sig>_meas, <sig>_stale, <act>_cmd, each with its
-// unit appended where it has one, and, when the scenario asks for them (trace.diagnostics), one
-// column per diagnostic output of the main controller, named by its key. Doubles in shortest
-// round-trip form. Rows are streamed: memory does not grow with the run.
+// unit appended where it has one; when the scenario asks for them (trace.diagnostics), one column
+// per diagnostic output of the main controller, named by its key; `in_charge`, the name of the
+// controller whose command the row holds; and per standby NAME its own command, <act>_cmd@NAME.
+// Doubles in shortest round-trip form. Rows are streamed: memory does not grow with the run.
 //
 // Formatting a row (about 70 doubles in shortest form) costs more than a Citation control step's
 // integration, so it runs on a thread of its own: write_row copies the values into a block, full
@@ -33,27 +34,32 @@ class TraceWriter {
  public:
   TraceWriter(const std::filesystem::path& file, const SignalLayout& truth,
               const SignalLayout& references, const SignalLayout& measured,
-              const SignalLayout& actuators, const std::vector<std::string>& diagnostics = {});
+              const SignalLayout& actuators, const std::vector<std::string>& diagnostics = {},
+              const std::vector<std::string>& standbys = {});
   ~TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
   /// Queues one row; throws once a write of the file has failed (a full disk): the run learns
-  /// it when it happens, not only at close().
+  /// it when it happens, not only at close(). `standby_commands`: the standbys' commands, standby
+  /// by standby in the constructor's order.
   void write_row(Nanoseconds t, std::span<const double> truth, std::span<const double> reference,
                  std::span<const double> measured, std::span<const std::uint8_t> stale,
-                 std::span<const double> command, std::span<const double> diagnostics = {});
+                 std::span<const double> command, std::span<const double> diagnostics,
+                 const std::string& in_charge, std::span<const double> standby_commands);
   /// Formats what is queued, flushes, closes and renames the file into place (it is written
   /// under a temporary name until then); throws with the path and the system's reason when it
   /// could not be written completely, and the trace is then removed.
   void close();
 
  private:
-  // Rows as written: per row its time, then the doubles in column order and the stale flags.
+  // Rows as written: per row its time, then the doubles in column order, the stale flags and
+  // the controller in charge.
   struct Block {
     std::vector<Nanoseconds> times;
     std::vector<double> values;
     std::vector<std::uint8_t> stale;
+    std::vector<std::string> in_charge;
   };
   static constexpr std::size_t kRowsPerBlock = 64;
   static constexpr std::size_t kQueuedBlocks = 16;
@@ -66,7 +72,8 @@ class TraceWriter {
   std::unique_ptr<OutputFile> file_;  // null once closed
   std::atomic<int> write_error_{0};   // errno of the first failed write (formatter thread)
   std::vector<char> buffer_;
-  std::size_t command_columns_ = 0;  // the columns after the stale flags: commands, diagnostics
+  std::size_t command_columns_ = 0;  // between the stale flags and in_charge: commands, diagnostics
+  std::size_t standby_columns_ = 0;  // after in_charge
   std::string line_;                 // formatter thread only
 
   Block filling_;  // simulation thread only

@@ -16,12 +16,20 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/signals.hpp"
 
 namespace indisim::plant {
+
+/// The travel of one actuator, in its unit: an infinite bound where the model has none.
+struct ActuatorRange {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+};
 
 class PlantModel {
  public:
@@ -30,6 +38,11 @@ class PlantModel {
   /// The actuator commands this model takes, in order (names from the shared vocabulary,
   /// docs/reference/scenarios.md "Signal names": u, delta_e, omega1 ...).
   virtual const SignalLayout& actuators() const = 0;
+  /// The travel of each actuator, in actuators() order, so that results can show the commands
+  /// against it; unbounded unless the model limits it.
+  virtual std::vector<ActuatorRange> actuator_ranges() const {
+    return std::vector<ActuatorRange>(actuators().size());
+  }
   /// The truth signals `outputs` produces, in order.
   virtual const SignalLayout& truth_signals() const = 0;
   virtual int state_size() const = 0;

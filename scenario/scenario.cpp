@@ -95,6 +95,7 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   facts.truth = std::move(plant.truth);
   facts.actuators = std::move(plant.actuators);
   facts.initial_truth = std::move(plant.initial_truth);
+  s.actuator_ranges = std::move(plant.actuator_ranges);
   if (facts.period < plant.min_period) {
     controller_block.fail("period_s", "must be at least " + std::to_string(plant.min_period) +
                                           " ns: the plant's truth grid needs distinct ns instants");

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/config.hpp"
@@ -36,9 +37,11 @@ struct Timeouts {
 
 /// What building the plant block tells the rest of the scenario.
 struct PlantFacts {
-  std::string model;                  // plant.model
-  SignalLayout truth;                 // truth signals (also the measured signals)
-  SignalLayout actuators;             // commands
+  std::string model;       // plant.model
+  SignalLayout truth;      // truth signals (also the measured signals)
+  SignalLayout actuators;  // commands
+  // Per actuator its travel {min, max} in its unit (infinite where the model has no limit).
+  std::vector<std::pair<double, double>> actuator_ranges;
   std::vector<double> initial_truth;  // truth at t = 0, truth order
   /// ns, the shortest control period the plant's truth grid can represent (distinct ns instants)
   Nanoseconds min_period = 1;
@@ -67,6 +70,7 @@ struct Scenario {
   Nanoseconds duration = 0;  // ns
   RunFacts facts;            // what every component configures the run from
   std::vector<std::string> score_signals;
+  std::vector<std::pair<double, double>> actuator_ranges;  // as PlantFacts says
   /// trace.diagnostics: the keys of the main controller's diagnostic outputs (empty: none traced).
   std::vector<std::string> trace_diagnostics;
   Timeouts timeouts;

@@ -2,11 +2,14 @@
 """Plots of an indisim batch (run by `indisim report DIR`; needs matplotlib: use /usr/bin/python3).
 
 Reads DIR/results.csv and writes DIR/plots/:
-  hist_<metric>.png           histogram of every metric column (rms.*, max_abs.*) over the completed runs;
+  box_<metric>.png            every metric column (rms.*, max_abs.*) over the completed runs, one box
+                              per sweep point (one box without a sweep), so groups are never pooled;
+  scatter_<key>.png           with Monte Carlo variables: rms.total against each variable, one colour
+                              per sweep point;
   sweep_<key>_<metric>.png    with a 1-D sweep: each rms metric against the swept value (runs as dots,
                               the mean per sweep point as a line);
   heatmap_<metric>.png        with a 2-D sweep: the mean of each rms metric over the grid.
-Usage: plot_batch.py DIR [--sweep KEY]...
+Usage: plot_batch.py DIR [--sweep KEY]... [--monte-carlo KEY]...
 """
 import argparse
 import csv
@@ -36,6 +39,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("dir")
     parser.add_argument("--sweep", action="append", default=[])
+    parser.add_argument("--monte-carlo", action="append", default=[], dest="monte_carlo")
     args = parser.parse_args()
     with open(os.path.join(args.dir, "results.csv"), newline="") as f:
         rows = [r for r in csv.DictReader(f) if r["status"] == "completed"]
@@ -46,17 +50,54 @@ def main():
     out = os.path.join(args.dir, "plots")
     os.makedirs(out, exist_ok=True)
 
+    # The sweep points in order of first appearance (run index order), as report.md lists them.
+    def point_of(row):
+        return tuple(row[key] for key in args.sweep)
+
+    points = []
+    for r in rows:
+        if point_of(r) not in points:
+            points.append(point_of(r))
+
+    def point_label(point):
+        return ", ".join(f"{key}={value}" for key, value in zip(args.sweep, point)) or "all runs"
+
     for metric in metrics:
-        values = [v for v in (number(r[metric]) for r in rows) if v is not None]
-        if not values:
+        groups = [[v for v in (number(r[metric]) for r in rows if point_of(r) == p) if v is not None]
+                  for p in points]
+        kept = [(p, g) for p, g in zip(points, groups) if g]
+        if not kept:
             continue
-        fig, ax = plt.subplots(figsize=(6, 4))
-        ax.hist(values, bins=min(30, max(5, len(values) // 3)))
-        ax.set_xlabel(metric)
-        ax.set_ylabel("runs")
-        ax.set_title(f"{metric} over {len(values)} runs")
+        fig, ax = plt.subplots(figsize=(max(6, 0.5 * len(kept) + 2), 4))
+        ax.boxplot([g for _, g in kept], labels=[point_label(p) for p, _ in kept])
+        ax.set_ylabel(metric)
+        ax.set_title(f"{metric} over {sum(len(g) for _, g in kept)} runs")
+        if len(kept) > 1 or args.sweep:
+            ax.tick_params(axis="x", labelrotation=45, labelsize=7)
         fig.tight_layout()
-        fig.savefig(os.path.join(out, f"hist_{safe(metric)}.png"), dpi=100)
+        fig.savefig(os.path.join(out, f"box_{safe(metric)}.png"), dpi=100)
+        plt.close(fig)
+
+    for key in args.monte_carlo:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        drawn = False
+        for p in points:
+            xy = [(number(r[key]), number(r["rms.total"])) for r in rows if point_of(r) == p]
+            xy = [(x, y) for x, y in xy if x is not None and y is not None]
+            if xy:
+                ax.plot([x for x, _ in xy], [y for _, y in xy], ".", alpha=0.6,
+                        label=point_label(p) if args.sweep else None)
+                drawn = True
+        if not drawn:
+            plt.close(fig)
+            continue
+        ax.set_xlabel(key)
+        ax.set_ylabel("rms.total")
+        ax.set_title(f"rms.total against {key}")
+        if args.sweep and len(points) <= 12:
+            ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, f"scatter_{safe(key)}.png"), dpi=100)
         plt.close(fig)
 
     rms_metrics = [m for m in metrics if m.startswith("rms.")]

@@ -91,7 +91,8 @@ def trace(out, stem, run_id, directory=None):
         rows = list(csv.DictReader(f))
     with open(directory / "summary.json") as f:
         summary = json.load(f)
-    return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}, summary
+    # in_charge names a controller; every other column is a number.
+    return {key: np.array([float(r[key]) for r in rows]) for key in rows[0] if key != "in_charge"}, summary
 
 
 # ---- Proposition 1 (controller/bebop2/internal_dynamics.hpp has the derivation) ----

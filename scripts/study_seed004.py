@@ -55,7 +55,8 @@ class Run:
     def __init__(self, directory):
         with open(os.path.join(directory, "trace.csv")) as f:
             rows = list(csv.DictReader(f))
-        self.columns = {name: [float(row[name]) for row in rows] for name in rows[0]}
+        # in_charge names a controller; every other column is a number.
+        self.columns = {name: [float(row[name]) for row in rows] for name in rows[0] if name != "in_charge"}
         with open(os.path.join(directory, "summary.json")) as f:
             self.summary = json.load(f)
 

@@ -127,8 +127,28 @@ std::string find_workers(const BatchRequest& request, std::unique_ptr<WorkerPool
   return why.str();
 }
 
-// Records the batch in a new store; a store of another batch file is refused (false).
-bool open_store(ResultStore& store, const BatchSpec& spec) {
+// "<metric>\t<unit>" per metric a run of `s` stores: rms.<sig> and max_abs.<sig> in the signal's
+// unit, rms.total in that of the score signals when they share one (else none).
+std::vector<std::string> metric_units(const scenario::Scenario& s) {
+  std::vector<std::string> lines;
+  std::string total_unit;
+  for (std::size_t i = 0; i < s.score_signals.size(); ++i) {
+    const std::string& unit =
+        s.facts.references[s.facts.references.index(s.score_signals[i])].unit_suffix;
+    if (i == 0) total_unit = unit;
+    if (unit != total_unit) total_unit.clear();
+  }
+  lines.push_back("rms.total\t" + total_unit);
+  for (const auto& signal : s.facts.references)
+    lines.push_back("rms." + signal.name + "\t" + signal.unit_suffix);
+  for (const auto& signal : s.facts.truth)
+    lines.push_back("max_abs." + signal.name + "\t" + signal.unit_suffix);
+  return lines;
+}
+
+// Records the batch in a new store (with the metrics' units from `first`, one of its runs); a
+// store of another batch file is refused (false).
+bool open_store(ResultStore& store, const BatchSpec& spec, const scenario::Scenario* first) {
   if (const auto text = store.meta("batch_file")) return *text == spec.text;
   std::vector<std::string> sweep_keys;
   for (const auto& axis : spec.sweep) sweep_keys.push_back(axis.key);
@@ -136,6 +156,7 @@ bool open_store(ResultStore& store, const BatchSpec& spec) {
   store.set_meta("varied_keys", join_lines(spec.varied_keys()));
   store.set_meta("sweep_keys", join_lines(sweep_keys));
   store.set_meta("run_count", std::to_string(spec.run_count()));
+  if (first != nullptr) store.set_meta("metric_units", join_lines(metric_units(*first)));
   return true;
 }
 
@@ -305,7 +326,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
 
   ResultStore store(out_dir);
   const bool fresh = !store.meta("batch_file");
-  if (!open_store(store, spec)) {
+  if (!open_store(store, spec, scenarios.empty() ? nullptr : scenarios.begin()->second.get())) {
     std::cerr << "indisim: the result store in " << out_dir.string()
               << " belongs to another batch file\n";
     return kExitUsage;

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/config.hpp"
+#include "common/output_file.hpp"
 
 namespace indisim::batch {
 namespace fs = std::filesystem;
@@ -101,22 +102,51 @@ std::vector<GroupReport> build_report(const std::vector<StoredRun>& rows,
   return groups;
 }
 
+std::string significant4(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
 std::string write_report(const fs::path& directory) {
   if (!ResultStore::exists(directory))
     throw std::runtime_error("no result store in " + directory.string());
   const ResultStore store(directory);
   const auto sweep_keys = split_lines(store.meta("sweep_keys").value_or(""));
+  std::vector<std::string> monte_carlo_keys;
+  for (const auto& key : split_lines(store.meta("varied_keys").value_or(""))) {
+    if (std::find(sweep_keys.begin(), sweep_keys.end(), key) == sweep_keys.end())
+      monte_carlo_keys.push_back(key);
+  }
+  std::map<std::string, std::string> unit_of;
+  for (const auto& line : split_lines(store.meta("metric_units").value_or(""))) {
+    const auto tab = line.find('\t');
+    if (tab != std::string::npos) unit_of[line.substr(0, tab)] = line.substr(tab + 1);
+  }
   const auto rows = store.rows();
   const auto groups = build_report(rows, sweep_keys);
-  auto number = [](double v) { return config::format_double(v); };
 
-  std::ofstream csv(directory / "report.csv", std::ios::trunc);
+  // Plots are a convenience on top of the tables: a missing matplotlib is a warning, not a failure.
+  std::string command =
+      std::string(fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3") + " " +
+      shell_quote(INDISIM_PLOT_SCRIPT) + " " + shell_quote(directory.string());
+  for (const auto& key : sweep_keys) command += " --sweep " + shell_quote(key);
+  for (const auto& key : monte_carlo_keys) command += " --monte-carlo " + shell_quote(key);
+  command += " > " + shell_quote((directory / "logs" / "plot_batch.log").string()) + " 2>&1";
+  fs::create_directories(directory / "logs");
+  fs::remove_all(directory / "plots");  // only this report's plots are linked
+  std::string warning;
+  if (std::system(command.c_str()) != 0)
+    warning = "plots not made (see " + (directory / "logs" / "plot_batch.log").string() + ")";
+
+  std::ostringstream csv;
   for (const auto& key : sweep_keys) csv << key << ",";
-  csv << "metric,count,mean,std,min,p5,p50,p95,max\n";
-  std::ofstream md(directory / "report.md", std::ios::trunc);
+  csv << "metric,unit,count,mean,std,min,p5,p50,p95,max\n";
+  std::ostringstream md;
   md << "# Batch report\n\n" << rows.size() << " runs in the store";
   if (const auto total = store.meta("run_count")) md << " of " << *total;
-  md << ".\n";
+  md << ". Statistics over the completed runs, to 4 significant digits (report.csv has them "
+        "exactly).\n";
   for (const auto& group : groups) {
     md << "\n## ";
     if (group.sweep.empty()) md << "All runs";
@@ -127,35 +157,37 @@ std::string write_report(const fs::path& directory) {
        << group.runs << " runs, " << group.failed << " failed, " << group.crashed
        << " crashed.\n\n";
     if (group.metrics.empty()) continue;
-    md << "| metric | n | mean | std | min | p5 | p50 | p95 | max "
-          "|\n|---|---|---|---|---|---|---|---|---|\n";
+    md << "| metric | unit | n | mean | std | min | p5 | p50 | p95 | max "
+          "|\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& m : group.metrics) {
       const std::vector<double> cells{m.mean, m.std, m.min, m.p5, m.p50, m.p95, m.max};
-      md << "| " << m.name << " | " << m.count;
+      const auto unit = unit_of.find(m.name);
+      const std::string unit_text = unit == unit_of.end() ? "" : unit->second;
+      md << "| " << m.name << " | " << unit_text << " | " << m.count;
       for (const auto& [key, value] : group.sweep) csv << '"' << value << "\",";
-      csv << m.name << "," << m.count;
+      csv << m.name << "," << unit_text << "," << m.count;
       for (const double v : cells) {
-        md << " | " << (m.count ? number(v) : "");
-        csv << "," << (m.count ? number(v) : "");
+        md << " | " << (m.count ? significant4(v) : "");
+        csv << "," << (m.count ? config::format_double(v) : "");
       }
       md << " |\n";
       csv << "\n";
     }
   }
-  if (!csv || !md) throw std::runtime_error("cannot write the report in " + directory.string());
-  md.close();
-
-  // Plots are a convenience on top of the tables: a missing matplotlib is a warning, not a failure.
-  std::string command =
-      std::string(fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3") + " " +
-      shell_quote(INDISIM_PLOT_SCRIPT) + " " + shell_quote(directory.string());
-  for (const auto& key : sweep_keys) command += " --sweep " + shell_quote(key);
-  command += " > " + shell_quote((directory / "logs" / "plot_batch.log").string()) + " 2>&1";
-  fs::create_directories(directory / "logs");
-  const int status = std::system(command.c_str());
-  if (status != 0)
-    return "plots not made (see " + (directory / "logs" / "plot_batch.log").string() + ")";
-  return {};
+  std::vector<std::string> plots;
+  if (fs::is_directory(directory / "plots")) {
+    for (const auto& entry : fs::directory_iterator(directory / "plots")) {
+      if (entry.path().extension() == ".png") plots.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(plots.begin(), plots.end());
+  if (!plots.empty()) {
+    md << "\n## Plots\n\n";
+    for (const auto& plot : plots) md << "![" << plot << "](plots/" << plot << ")\n";
+  }
+  write_file_atomically(directory / "report.csv", csv.str());
+  write_file_atomically(directory / "report.md", md.str());
+  return warning;
 }
 
 }  // namespace indisim::batch

@@ -3,8 +3,10 @@
 // For each sweep point (one group when the batch has no sweep) and each metric (rms.total,
 // rms.<sig>, max_abs.<sig>) over the completed runs with a finite value: count, mean, std (sample,
 // n − 1; 0 for one run), min, p5, p50, p95, max. Percentiles interpolate linearly between order
-// statistics (p = (n − 1)·q, Hyndman and Fan type 7, numpy's default). Written as DIR/report.md and
-// DIR/report.csv; plots (DIR/plots/*.png) come from scripts/plot_batch.py (matplotlib).
+// statistics (p = (n − 1)·q, Hyndman and Fan type 7, numpy's default). Written as DIR/report.md (to
+// 4 significant digits, with each metric's unit, linking the plots) and DIR/report.csv (exact);
+// plots (DIR/plots/*.png: per metric a box plot with one box per sweep point, per Monte Carlo
+// variable a scatter against rms.total) come from scripts/plot_batch.py (matplotlib).
 #pragma once
 
 #include <filesystem>
@@ -25,6 +27,10 @@ struct MetricStats {
 /// The non-empty lines of `text` (the list format of the store's meta "varied_keys", "sweep_keys").
 std::vector<std::string> split_lines(const std::string& text);
 
+/// `value` to 4 significant digits, as report.md prints every statistic ("%.4g":
+/// 0.1037, 1.235e+04).
+std::string significant4(double value);
+
 /// Statistics of `values` (finite values only; count 0 when none).
 MetricStats describe(const std::string& name, std::vector<double> values);
 
@@ -38,7 +44,9 @@ struct GroupReport {
 std::vector<GroupReport> build_report(const std::vector<StoredRun>& rows,
                                       const std::vector<std::string>& sweep_keys);
 
-/// Writes DIR/report.md and DIR/report.csv from DIR/results.sqlite and runs the plot script.
+/// Writes DIR/report.md and DIR/report.csv from DIR/results.sqlite (each complete or absent, as
+/// common/output_file.hpp writes them) and runs the plot script; throws when a file cannot be
+/// written.
 /// Returns a warning when the plots could not be made (the tables are written regardless).
 std::string write_report(const std::filesystem::path& directory);
 

@@ -176,7 +176,7 @@ MergeOutcome merge_shards(const fs::path& out_dir) {
 
   if (!merged) merged.emplace(out_dir);
   if (!merged->meta("batch_file")) {
-    for (const char* key : {"batch_file", "varied_keys", "sweep_keys", "run_count"})
+    for (const char* key : {"batch_file", "varied_keys", "sweep_keys", "run_count", "metric_units"})
       merged->set_meta(key, source.meta(key).value_or(""));
   }
   std::sort(to_add.begin(), to_add.end(),

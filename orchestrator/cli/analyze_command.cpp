@@ -1,10 +1,5 @@
 #include "orchestrator/cli/analyze_command.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
@@ -20,8 +15,7 @@
 #include "orchestrator/analysis/delay_margin.hpp"
 #include "orchestrator/analysis/sampled_loop.hpp"
 #include "orchestrator/analysis/stability_map.hpp"
-
-extern char** environ;
+#include "orchestrator/cli/python_script.hpp"
 
 namespace indisim::analysis {
 namespace {
@@ -160,7 +154,7 @@ void write_csv(const std::string& path, WriteTable write) {
 struct PlotOptions {
   std::string png;
   bool no_plot = false;
-  std::string script = std::string(INDISIM_SOURCE_DIR) + "/scripts/plot_stability.py";
+  std::string script = cli::script_path("plot_stability.py");
   std::string python;
 };
 
@@ -174,24 +168,6 @@ void add_plot_options(CLI::App& command, PlotOptions& options) {
       "python interpreter with matplotlib (default: python3, then /usr/bin/python3)");
 }
 
-// Runs argv without a shell; returns the exit status, or -1 when it could not be started.
-// `quiet` sends the child's stderr to /dev/null (for probes whose failure is expected).
-int run_process(const std::vector<std::string>& argv, bool quiet) {
-  std::vector<char*> pointers;
-  for (const std::string& arg : argv) pointers.push_back(const_cast<char*>(arg.c_str()));
-  pointers.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet) posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, pointers[0], &actions, nullptr, pointers.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
-}
-
 void plot(const PlotOptions& options, const std::string& csv, const std::string& title) {
   if (options.no_plot) return;
   const std::string png = options.png.empty()
@@ -202,20 +178,16 @@ void plot(const PlotOptions& options, const std::string& csv, const std::string&
               << " not found (give --plot-script)\n";
     return;
   }
-  const std::vector<std::string> candidates =
-      options.python.empty() ? std::vector<std::string>{"python3", "/usr/bin/python3"}
-                             : std::vector<std::string>{options.python};
-  for (const std::string& python : candidates) {
-    if (run_process({python, "-c", "import matplotlib"}, true) != 0) continue;
-    if (run_process({python, options.script, csv, png, "--title", title}, false) == 0) {
-      std::cout << "png: " << png << "\n";
-    } else {
-      std::cerr << "indisim analyze: " << options.script << " failed; the CSV is written\n";
-    }
-    return;
+  const auto status =
+      cli::run_matplotlib_script(options.python, options.script, {csv, png, "--title", title});
+  if (!status) {
+    std::cerr << "indisim analyze: not plotting: no python3 with matplotlib found (install "
+                 "python3-matplotlib or give --python); the CSV is written\n";
+  } else if (*status == 0) {
+    std::cout << "png: " << png << "\n";
+  } else {
+    std::cerr << "indisim analyze: " << options.script << " failed; the CSV is written\n";
   }
-  std::cerr << "indisim analyze: not plotting: no python3 with matplotlib found (install "
-               "python3-matplotlib or give --python); the CSV is written\n";
 }
 
 std::string variant_name(const IndiLoopParams& loop) {

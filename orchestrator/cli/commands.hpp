@@ -24,5 +24,6 @@ void register_keys_command(CLI::App& app, int& exit_code);
 void register_swap_command(CLI::App& app, int& exit_code);
 void register_batch_command(CLI::App& app, int& exit_code);
 void register_report_command(CLI::App& app, int& exit_code);
+void register_plot_command(CLI::App& app, int& exit_code);
 
 }  // namespace indisim::cli

@@ -14,10 +14,28 @@ namespace indisim::orchestrator {
 
 using Clock = RunWatchdog::Clock;
 
+namespace {
+
+TraceSignals trace_signals(const scenario::Scenario& s) {
+  TraceSignals out;
+  for (const auto& signal : s.facts.truth)
+    out.truth.push_back({signal.name, signal.unit_suffix, column_name(signal)});
+  for (const auto& signal : s.facts.references)
+    out.references.push_back({signal.name, signal.unit_suffix, column_name(signal, "_ref")});
+  out.score = s.score_signals;
+  for (const auto& signal : s.facts.actuators)
+    out.actuators.push_back({signal.name, signal.unit_suffix, column_name(signal, "_cmd")});
+  out.ranges = s.actuator_ranges;
+  return out;
+}
+
+}  // namespace
+
 struct OrchestratorNode::ActiveRun {
   struct StandbySeen {
     ComponentStatus status;
     bool heard = false;
+    Clock::time_point last_heard;
   };
   enum class Phase { configuring, running, ending };
 
@@ -90,6 +108,7 @@ void OrchestratorNode::start(const RunSpec& spec) {
   run->result.scenario = s.name();
   run->result.seed = s.facts.seed;
   run->result.warnings = s.warnings;
+  run->result.signals = trace_signals(s);
   RunControl control = dds::configure_sample(spec.key, s.facts);
   std::lock_guard lock(mutex_);
   run->foreign_before = foreign_;
@@ -164,9 +183,10 @@ void OrchestratorNode::on_measurements(const MeasurementFrames& frames) {
 
 void OrchestratorNode::on_commands(const ActuatorCommands& commands) {
   take(commands, [&](ActiveRun& run, const ActuatorCommand& command) -> std::optional<bool> {
-    // Standby commands never reach the trace: only the controller in charge at that step.
-    if (commands.controller() != run.schedule.active_at(command.step())) return std::nullopt;
-    return run.rows.add_command(command);
+    // The schedule of a step the command exists for is final: swaps are accepted only for steps
+    // not granted yet.
+    return run.rows.add_command(commands.controller(), run.schedule.active_at(command.step()),
+                                command);
   });
 }
 
@@ -219,6 +239,12 @@ void OrchestratorNode::on_standby_status(ActiveRun& run, const ComponentStatus& 
                       !(seen.heard && seen.status.state() == COMPONENT_READY);
   seen.status = status;
   seen.heard = true;
+  seen.last_heard = Clock::now();
+  // A failed standby is only left out: the trace stops waiting for its commands.
+  if (status.state() == COMPONENT_FAILED && run.rows.leave_out(*name) &&
+      run.phase == ActiveRun::Phase::running) {
+    complete_rows(run);
+  }
   if (!joined) return;
   JoinRecord join{*name, run.rows.next_row(), status.block_yaml(), ""};
   if (!join.block_yaml.empty()) join.file = "joins/" + *name + ".yaml";
@@ -245,8 +271,9 @@ void OrchestratorNode::try_start(ActiveRun& run, bool without_missing_standbys) 
   }
   for (const auto& [component, seen] : run.standbys) {
     const bool ready = seen.heard && seen.status.state() == COMPONENT_READY;
-    run.result.standbys[*controller_of_component(component)] =
-        ready ? "shadowing" : "not ready: left out, its swaps dropped";
+    const std::string name = *controller_of_component(component);
+    run.result.standbys[name] = ready ? "shadowing" : "not ready: left out, its swaps dropped";
+    if (!ready) run.rows.leave_out(name);
   }
   // A swap to a standby that is not there would stall the run: the active controller stays in
   // charge.
@@ -421,13 +448,25 @@ std::vector<std::pair<dds::RunKey, RunResult>> OrchestratorNode::poll() {
     } else if (run.phase == ActiveRun::Phase::running) {
       const std::string in_charge =
           controller_component(run.schedule.active_at(run.rows.next_row()));
-      const auto reason = run.watchdog.stalled(now, in_charge, run.rows.waiting_for(run.schedule),
-                                               run.rows.next_row());
-      if (reason) {
-        run.result.unresponsive = run.watchdog.silent(now, in_charge);
-        finish(run, RunStatus::failed, *reason);
-      } else if (run.spec.pace > 0)
-        grant(run);
+      // A silent standby is left out rather than stalling the trace; one in charge is watched.
+      const double heartbeat_s = run.spec.scenario->timeouts.heartbeat_s;
+      bool left_out = false;
+      for (const auto& [component, seen] : run.standbys) {
+        if (component != in_charge && seen.heard &&
+            seconds_between(seen.last_heard, now) > heartbeat_s) {
+          left_out = run.rows.leave_out(*controller_of_component(component)) || left_out;
+        }
+      }
+      if (left_out) complete_rows(run);  // which may end the run
+      if (run.phase == ActiveRun::Phase::running) {
+        const auto reason = run.watchdog.stalled(now, in_charge, run.rows.waiting_for(run.schedule),
+                                                 run.rows.next_row());
+        if (reason) {
+          run.result.unresponsive = run.watchdog.silent(now, in_charge);
+          finish(run, RunStatus::failed, *reason);
+        } else if (run.spec.pace > 0)
+          grant(run);
+      }
     }
     if (run.phase == ActiveRun::Phase::ending) {
       // Final counters come with DONE; a dead component never sends it, so do not wait long, and

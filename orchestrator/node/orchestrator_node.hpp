@@ -3,7 +3,8 @@
 // with a reason. Rows are assembled and scored by a RowAssembler, timeouts watched by a
 // RunWatchdog, per run.
 //
-// Inputs:  truth_frames, measurement_frames, actuator_commands (the controller in charge only),
+// Inputs:  truth_frames, measurement_frames, actuator_commands (of the controller in charge and of
+//          the scenario's standbys, whose commands the trace records too),
 //          component_status, swap_request.
 // Outputs: run_control (configure with the run facts, end, shutdown), step_grant (with the
 //          controller schedule), run_summary, swap_decision; the result carries the diagnostic

@@ -197,6 +197,11 @@ Eigen::VectorXd Bebop2Model::initial_state() const {
   return x;
 }
 
+std::vector<ActuatorRange> Bebop2Model::actuator_ranges() const {
+  const auto& motor = params_.vehicle.motor;
+  return std::vector<ActuatorRange>(kRotorCount, ActuatorRange{motor.omega_min, motor.omega_max});
+}
+
 Eigen::VectorXd Bebop2Model::initial_command() const {
   return Eigen::Map<const Eigen::Vector4d>(initial_.omega.data());
 }

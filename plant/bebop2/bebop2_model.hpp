@@ -116,6 +116,8 @@ class Bebop2Model final : public PlantModel {
 
   const SignalLayout& actuators() const override { return vehicles::bebop2::actuator_signals(); }
   const SignalLayout& truth_signals() const override { return vehicles::bebop2::truth_signals(); }
+  /// Every rotor's speed range, motor.omega_{min,max}.
+  std::vector<ActuatorRange> actuator_ranges() const override;
   int state_size() const override { return kStateSize; }
   Eigen::VectorXd initial_state() const override;
   Eigen::VectorXd initial_command() const override;

@@ -260,6 +260,14 @@ Eigen::VectorXd CitationModel::initial_state() const {
   return state;
 }
 
+std::vector<ActuatorRange> CitationModel::actuator_ranges() const {
+  // Actuator order: delta_a, delta_e, delta_r (vehicles::citation::actuator_signals()).
+  const auto& a = params_.actuators;
+  return {{a.delta_a.min, a.delta_a.max},
+          {a.delta_e.min, a.delta_e.max},
+          {a.delta_r.min, a.delta_r.max}};
+}
+
 Eigen::VectorXd CitationModel::initial_command() const {
   return trim_.command;
 }

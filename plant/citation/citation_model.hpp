@@ -97,6 +97,8 @@ class CitationModel final : public PlantModel {
 
   const SignalLayout& actuators() const override { return actuator_layout_; }
   const SignalLayout& truth_signals() const override { return truth_layout_; }
+  /// The surfaces' position limits (DASMAT).
+  std::vector<ActuatorRange> actuator_ranges() const override;
   int state_size() const override { return kStateSize; }
   Eigen::VectorXd initial_state() const override;
   Eigen::VectorXd initial_command() const override;

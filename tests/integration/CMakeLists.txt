@@ -9,6 +9,7 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     failure_test.cpp
     lockstep_test.cpp
     evtol_integration_test.cpp
+    plot_test.cpp
     plugin_test.cpp
   LIBS Eigen3::Eigen)
 # Two libraries that are no usable controller plug-in (plugin_test.cpp): one without the

@@ -1,6 +1,6 @@
 // `indisim batch` end to end: lanes and runs per lane do not change results, every row repeats
 // alone, a killed batch resumes to every run exactly once, a killed component fails only its run,
-// bad input exits 2.
+// bad input exits 2; the report's tables and plots.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,8 @@
 #include <random>
 
 #include "batch_helpers.hpp"
+#include "orchestrator/batch/report.hpp"
+#include "tests/integration/png_image.hpp"
 
 namespace indisim::test {
 namespace {
@@ -223,6 +225,52 @@ TEST(Batch, BadBatchFilesExitTwoWithTheKeyPath) {
     EXPECT_NE(result.standard_error.find(path), std::string::npos) << result.standard_error;
     EXPECT_FALSE(batch::ResultStore::exists(dir / "out")) << "nothing may start for a bad file";
   }
+}
+
+// A store of two sweep points (controller.K_x = 3 and 7) with a Monte Carlo variable (plant.G) and
+// rms.total in rad: report.md prints each statistic to 4 significant digits with the unit (for
+// K_x = 3 the values 0.123456 and 0.234567: mean 0.1790115 -> 0.179, sample std 0.111111 / sqrt(2)
+// = 0.0785668 -> 0.07857, min 0.1235, p5 = 0.123456 + 0.05 * 0.111111 -> 0.129, p95 -> 0.229, max
+// 0.2346); report.csv keeps them exactly; the plots are one box plot per metric (both groups in
+// it, no histogram pooling them) and a scatter of rms.total against plant.G, each linked from
+// report.md.
+TEST(Report, RoundsWithUnitsAndDrawsBoxesPerSweepPointAndMonteCarloScatters) {
+  TempDir dir;
+  {
+    batch::ResultStore store(dir.path());
+    store.set_meta("sweep_keys", "controller.K_x\n");
+    store.set_meta("varied_keys", "controller.K_x\nplant.G\n");
+    store.set_meta("metric_units", "rms.total\trad\nrms.x\trad\n");
+    const std::vector<std::pair<std::string, double>> runs{
+        {"3", 0.123456}, {"3", 0.234567}, {"7", 0.5}, {"7", 0.75}};
+    std::vector<batch::StoredRun> rows;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      batch::StoredRun run;
+      run.run_id = i;
+      run.status = orchestrator::RunStatus::completed;
+      run.varied = {{"controller.K_x", runs[i].first}, {"plant.G", std::to_string(1.0 + 0.1 * i)}};
+      run.metrics = {{"rms.total", runs[i].second}, {"rms.x", runs[i].second}};
+      rows.push_back(run);
+    }
+    store.insert_all(rows);
+    batch::write_results_csv(rows, {"controller.K_x", "plant.G"}, dir.path() / "results.csv");
+  }
+  EXPECT_EQ(batch::write_report(dir.path()), "");
+  const std::string md = read_text(dir.path() / "report.md");
+  EXPECT_NE(md.find("| rms.total | rad | 2 | 0.179 | 0.07857 | 0.1235 | 0.129 | 0.179 | 0.229 | "
+                    "0.2346 |"),
+            std::string::npos)
+      << md;
+  const std::string csv = read_text(dir.path() / "report.csv");
+  EXPECT_NE(csv.find("\"3\",rms.total,rad,2,0.17901"), std::string::npos) << csv;
+  for (const char* plot : {"box_rms.total.png", "box_rms.x.png", "scatter_plant.G.png"}) {
+    EXPECT_NE(md.find(std::string("(plots/") + plot + ")"), std::string::npos) << plot << "\n"
+                                                                               << md;
+    const PngImage image = read_png(dir.path() / "plots" / plot);
+    EXPECT_TRUE(image.valid) << plot;
+    EXPECT_GT(image.colours, 3) << plot;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "plots" / "hist_rms.total.png"));
 }
 
 }  // namespace

@@ -155,7 +155,7 @@ TEST_F(OrchestratorNodeRows, TruthFrameWithTooFewValuesIsRefused) {
   const std::string trace = read_text(trace_file_);
   const auto row = trace.find('\n') + 1;
   EXPECT_EQ(trace.substr(row, trace.find('\n', row) - row),
-            "0.000000000,0.25,0.5,1,0.25,0.5,0,0,0.1")
+            "0.000000000,0.25,0.5,1,0.25,0.5,0,0,0.1,controller")
       << trace;
 }
 

@@ -1,6 +1,7 @@
 // trace.csv as docs/reference/outputs.md fixes it, written through the formatter thread: every row
 // in order, every double round-tripping exactly, the stale flags between the measurements and the
-// commands, whatever the number of rows relative to the writer's blocks and queue.
+// commands, the controller in charge after the commands and the standby's own command last,
+// whatever the number of rows relative to the writer's blocks and queue.
 #include "orchestrator/trace_writer.hpp"
 
 #include <gtest/gtest.h>
@@ -36,25 +37,28 @@ TEST(TraceWriter, WritesEveryRowInOrderWithExactValuesAcrossBlocks) {
   const SignalLayout actuators(std::vector<SignalInfo>{{"u", "rad"}});
   constexpr int kRows = 5000;
   {
-    TraceWriter writer(file, truth, references, truth, actuators);
+    TraceWriter writer(file, truth, references, truth, actuators, {}, {"shadow"});
     for (int k = 0; k < kRows; ++k) {
       const std::vector<double> x_y = {value_at(k, 0), value_at(k, 1)};
       const std::vector<double> reference = {value_at(k, 2)};
       const std::vector<double> measured = {value_at(k, 3), value_at(k, 4)};
       const std::vector<std::uint8_t> stale = {static_cast<std::uint8_t>(k % 2), 0};
       const std::vector<double> command = {value_at(k, 5)};
-      writer.write_row(k * 10'000'000LL, x_y, reference, measured, stale, command);
+      const std::vector<double> standby = {value_at(k, 6)};
+      writer.write_row(k * 10'000'000LL, x_y, reference, measured, stale, command, {},
+                       k < kRows / 2 ? "controller" : "shadow", standby);
     }
     writer.close();
   }
   std::ifstream in(file);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line, "t,x_m,y,x_ref_m,x_meas_m,y_meas,x_stale,y_stale,u_cmd_rad");
+  EXPECT_EQ(line,
+            "t,x_m,y,x_ref_m,x_meas_m,y_meas,x_stale,y_stale,u_cmd_rad,in_charge,u_cmd_rad@shadow");
   int k = 0;
   for (; std::getline(in, line); ++k) {
     const auto fields = split(line);
-    ASSERT_EQ(fields.size(), 9u) << line;
+    ASSERT_EQ(fields.size(), 11u) << line;
     EXPECT_EQ(fields[0], format_seconds_exact(k * 10'000'000LL));
     for (int column = 0; column < 5; ++column) {
       EXPECT_EQ(std::strtod(fields[static_cast<std::size_t>(1 + column)].c_str(), nullptr),
@@ -64,6 +68,8 @@ TEST(TraceWriter, WritesEveryRowInOrderWithExactValuesAcrossBlocks) {
     EXPECT_EQ(fields[6], k % 2 ? "1" : "0");
     EXPECT_EQ(fields[7], "0");
     EXPECT_EQ(std::strtod(fields[8].c_str(), nullptr), value_at(k, 5)) << "row " << k;
+    EXPECT_EQ(fields[9], k < kRows / 2 ? "controller" : "shadow");
+    EXPECT_EQ(std::strtod(fields[10].c_str(), nullptr), value_at(k, 6)) << "row " << k;
   }
   EXPECT_EQ(k, kRows);
   std::filesystem::remove(file);

@@ -68,7 +68,8 @@ inline ScenarioRun run_reference_scenario(const std::string& scenario,
     std::stringstream row(line);
     for (const auto& name : names) {
       std::getline(row, cell, ',');
-      run.trace[name].push_back(std::stod(cell));
+      // in_charge names a controller; every other column is a number.
+      if (name != "in_charge") run.trace[name].push_back(std::stod(cell));
     }
   }
   std::filesystem::remove_all(out);

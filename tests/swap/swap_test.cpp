@@ -73,6 +73,30 @@ std::vector<double> column(const fs::path& trace, const std::string& name) {
   return values;
 }
 
+// The cells of one CSV line.
+std::vector<std::string> cells_of(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+// The lines of trace.csv without the standbys' own command columns (`<act>_cmd_<unit>@NAME`).
+std::vector<std::string> lines_without_standby_columns(const fs::path& trace) {
+  const auto lines = lines_of(trace);
+  const auto header = cells_of(lines.at(0));
+  std::vector<std::string> out;
+  for (const auto& line : lines) {
+    const auto cells = cells_of(line);
+    std::string kept;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (header.at(c).find('@') == std::string::npos) kept += (kept.empty() ? "" : ",") + cells[c];
+    }
+    out.push_back(kept);
+  }
+  return out;
+}
+
 // `indisim ARGUMENTS` with stdout and stderr captured; returns the exit code and the output.
 std::pair<int, std::string> run_indisim_output(const std::string& arguments) {
   FILE* pipe = popen((kBinary + " " + arguments + " 2>&1").c_str(), "r");
@@ -244,13 +268,56 @@ TEST(SwapTiming, ChangesTheResponseOnlyFromTheSwapStep) {
       run_indisim("run " + kScenario + " --mode inprocess --set controllers.indi_rate.k_P=20" +
                   " --swap 2.5:indi_rate --out " + swapped.string()),
       0);
-  const auto a = lines_of(plain / "trace.csv");
-  const auto b = lines_of(swapped / "trace.csv");
+  // The standby's own commands differ from the first row (its gain is another); the rest of the
+  // row is the command of the controller in charge.
+  const auto a = lines_without_standby_columns(plain / "trace.csv");
+  const auto b = lines_without_standby_columns(swapped / "trace.csv");
   ASSERT_EQ(a.size(), b.size());
   // Row k (line k + 1) holds the command computed at t_k: the swap step 250 is the first row that
   // differs.
   for (std::size_t line = 0; line <= 250; ++line) ASSERT_EQ(a[line], b[line]) << "line " << line;
   EXPECT_NE(a[251], b[251]);
+}
+
+// Around the swaps INDI -> PI at 2.5 s -> INDI at 5 s the trace names the controller in charge
+// (the slot name: `controller` until step 250, `pi_incremental` until 500, then `indi_rate`), and
+// the standbys' own commands: each row's delta_e_cmd is, byte for byte, the command the controller
+// in charge computed (its own column when it is a standby). The standby indi_rate has the main
+// controller's law, gains and inputs, so its command equals the main one bit for bit while that is
+// in charge; the PI is the same controller (seed 002 eqs. (43)-(44)), equal to 1e-9 rad (its
+// different arithmetic). Both deployments write the same bytes.
+TEST(SwapTrace, NamesTheControllerInChargeAndRecordsTheStandbyCommands) {
+  std::vector<std::string> traces;
+  for (const std::string mode : {"inprocess", "processes"}) {
+    const fs::path out = fresh_dir("swap_trace_" + mode);
+    ASSERT_EQ(run_indisim("run " + kScenario + " --mode " + mode +
+                          " --swap 2.5:pi_incremental,5:indi_rate --out " + out.string()),
+              0);
+    traces.push_back(read_file(out / "trace.csv"));
+    if (mode != "inprocess") continue;
+    const auto lines = lines_of(out / "trace.csv");
+    ASSERT_EQ(lines.size(), 1001u);
+    const auto header = cells_of(lines[0]);
+    auto index = [&](const std::string& name) {
+      const auto found = std::find(header.begin(), header.end(), name);
+      EXPECT_NE(found, header.end()) << name;
+      return static_cast<std::size_t>(found - header.begin());
+    };
+    const std::size_t in_charge = index("in_charge"), command = index("delta_e_cmd_rad"),
+                      pi = index("delta_e_cmd_rad@pi_incremental"),
+                      indi = index("delta_e_cmd_rad@indi_rate");
+    for (std::size_t k = 0; k < 1000; ++k) {
+      const auto row = cells_of(lines[k + 1]);
+      const std::string expected = k < 250   ? "controller"
+                                   : k < 500 ? "pi_incremental"
+                                             : "indi_rate";
+      ASSERT_EQ(row.at(in_charge), expected) << "row " << k;
+      const std::size_t own = k >= 250 && k < 500 ? pi : indi;
+      ASSERT_EQ(row[command], row[own]) << "row " << k;
+      ASSERT_NEAR(std::stod(row[pi]), std::stod(row[command]), 1e-9) << "row " << k;
+    }
+  }
+  EXPECT_TRUE(traces[0] == traces[1]) << "the processes trace differs from the inprocess one";
 }
 
 // A controller process started mid-run with `indisim node controller --join RUN` shadows and then
