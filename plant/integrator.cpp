@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <utility>
+#include <vector>
 
 namespace indisim::plant {
 namespace {
@@ -22,38 +25,50 @@ void check(int flag, const char* what) {
 
 }  // namespace
 
-// What the integrator needs of a SUNDIALS package: start from a state, run to an output time
-// without passing the stop time, report its counters. Owns the context and the state vector.
+// What the integrator needs of a method: start from a state, run to an output time without passing
+// the stop time, report its counters.
 class Integrator::Solver {
  public:
-  Solver(const PlantModel& model, const Eigen::VectorXd& command)
+  Solver() = default;
+  virtual ~Solver() = default;
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  virtual Eigen::Map<Eigen::VectorXd> state() = 0;
+  /// (Re)starts at t from state(): the held command may have jumped there.
+  virtual void start(Nanoseconds t) = 0;
+  /// Integrates to t_out, never stepping past t_stop; state() is then x(t_out). Returns the
+  /// method's flag (negative: failure) and sets t_reached_s.
+  virtual int evolve(Nanoseconds t_out, Nanoseconds t_stop, double& t_reached_s) = 0;
+  virtual std::string flag_name(int flag) const = 0;
+  virtual long rhs_evaluations() const = 0;
+};
+
+namespace {
+
+// A SUNDIALS package: owns the context and the state vector, and calls the model's derivatives.
+class SundialsSolver : public Integrator::Solver {
+ public:
+  SundialsSolver(const PlantModel& model, const Eigen::VectorXd& command)
       : model_(model), command_(command) {
     check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
     y_ = N_VNew_Serial(model.state_size(), context_);
     if (y_ == nullptr) throw std::runtime_error("SUNDIALS: N_VNew_Serial failed");
   }
-  virtual ~Solver() {
+  ~SundialsSolver() override {
     N_VDestroy(y_);
     SUNContext_Free(&context_);
   }
-  Solver(const Solver&) = delete;
-  Solver& operator=(const Solver&) = delete;
 
-  Eigen::Map<Eigen::VectorXd> state() {
+  Eigen::Map<Eigen::VectorXd> state() override {
     return {N_VGetArrayPointer(y_), static_cast<Eigen::Index>(model_.state_size())};
   }
-  /// (Re)starts at t_s from state(): the held command may have jumped there.
-  virtual void start(double t_s) = 0;
-  /// Integrates to t_out_s, never stepping past t_stop_s; state() is then x(t_out_s). Returns the
-  /// package's flag (negative: failure) and sets t_reached_s.
-  virtual int evolve(double t_out_s, double t_stop_s, double& t_reached_s) = 0;
-  virtual std::string flag_name(int flag) const = 0;
   // Counted here: the packages reset their own counters when re-initialised.
-  long rhs_evaluations() const { return rhs_evaluations_; }
+  long rhs_evaluations() const override { return rhs_evaluations_; }
 
  protected:
   static int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
-    auto* self = static_cast<Solver*>(user_data);
+    auto* self = static_cast<SundialsSolver*>(user_data);
     ++self->rhs_evaluations_;
     const auto n = static_cast<Eigen::Index>(self->model_.state_size());
     Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer(y), n);
@@ -68,16 +83,14 @@ class Integrator::Solver {
   long rhs_evaluations_ = 0;
 };
 
-namespace {
-
 // CVODE: Adams-Moulton with fixed-point iteration, or BDF with Newton and a dense linear solver. A
 // multistep method: its history is only valid while the input is smooth, so a jump re-initialises
 // it (CVodeReInit), which restarts at order 1.
-class CvodeSolver final : public Integrator::Solver {
+class CvodeSolver final : public SundialsSolver {
  public:
   CvodeSolver(const PlantModel& model, const Eigen::VectorXd& command,
               const IntegratorParams& params)
-      : Solver(model, command), params_(params) {
+      : SundialsSolver(model, command), params_(params) {
     cvode_ = CVodeCreate(params.method == IntegrationMethod::bdf ? CV_BDF : CV_ADAMS, context_);
     if (cvode_ == nullptr) throw std::runtime_error("SUNDIALS: CVodeCreate failed");
   }
@@ -87,7 +100,8 @@ class CvodeSolver final : public Integrator::Solver {
     if (linear_) SUNLinSolFree(linear_);
     if (matrix_) SUNMatDestroy(matrix_);
   }
-  void start(double t_s) override {
+  void start(Nanoseconds t) override {
+    const double t_s = ns_to_seconds(t);
     if (initialised_) {
       check(CVodeReInit(cvode_, t_s, y_), "CVodeReInit");
       return;
@@ -109,9 +123,9 @@ class CvodeSolver final : public Integrator::Solver {
     }
     initialised_ = true;
   }
-  int evolve(double t_out_s, double t_stop_s, double& t_reached_s) override {
-    check(CVodeSetStopTime(cvode_, t_stop_s), "CVodeSetStopTime");
-    return CVode(cvode_, t_out_s, y_, &t_reached_s, CV_NORMAL);
+  int evolve(Nanoseconds t_out, Nanoseconds t_stop, double& t_reached_s) override {
+    check(CVodeSetStopTime(cvode_, ns_to_seconds(t_stop)), "CVodeSetStopTime");
+    return CVode(cvode_, ns_to_seconds(t_out), y_, &t_reached_s, CV_NORMAL);
   }
   std::string flag_name(int flag) const override { return CVodeGetReturnFlagName(flag); }
 
@@ -128,11 +142,11 @@ class CvodeSolver final : public Integrator::Solver {
 // 6). A one-step method keeps nothing that a jump invalidates except the right-hand side at the
 // current point, so a jump is an ERKStepReset: counters and the step-size history are kept (ARKODE
 // 5 manual, ERKStepReset), and the next step starts from the size the error controller last chose.
-class DormandPrinceSolver final : public Integrator::Solver {
+class DormandPrinceSolver final : public SundialsSolver {
  public:
   DormandPrinceSolver(const PlantModel& model, const Eigen::VectorXd& command,
                       const IntegratorParams& params)
-      : Solver(model, command) {
+      : SundialsSolver(model, command) {
     erk_ = ERKStepCreate(right_hand_side, 0.0, y_, context_);
     if (erk_ == nullptr) throw std::runtime_error("SUNDIALS: ERKStepCreate failed");
     check(ERKStepSetUserData(erk_, this), "ERKStepSetUserData");
@@ -152,10 +166,12 @@ class DormandPrinceSolver final : public Integrator::Solver {
       check(ERKStepSetMaxStep(erk_, params.max_step_s), "ERKStepSetMaxStep");
   }
   ~DormandPrinceSolver() override { ERKStepFree(&erk_); }
-  void start(double t_s) override { check(ERKStepReset(erk_, t_s, y_), "ERKStepReset"); }
-  int evolve(double t_out_s, double t_stop_s, double& t_reached_s) override {
-    check(ERKStepSetStopTime(erk_, t_stop_s), "ERKStepSetStopTime");
-    return ERKStepEvolve(erk_, t_out_s, y_, &t_reached_s, ARK_NORMAL);
+  void start(Nanoseconds t) override {
+    check(ERKStepReset(erk_, ns_to_seconds(t), y_), "ERKStepReset");
+  }
+  int evolve(Nanoseconds t_out, Nanoseconds t_stop, double& t_reached_s) override {
+    check(ERKStepSetStopTime(erk_, ns_to_seconds(t_stop)), "ERKStepSetStopTime");
+    return ERKStepEvolve(erk_, ns_to_seconds(t_out), y_, &t_reached_s, ARK_NORMAL);
   }
   std::string flag_name(int flag) const override { return ERKStepGetReturnFlagName(flag); }
 
@@ -163,12 +179,75 @@ class DormandPrinceSolver final : public Integrator::Solver {
   void* erk_ = nullptr;
 };
 
+// x' = A x + B u_c with u_c held over [t, t + h] has the solution x(t + h) = Phi(h) x(t) + Gamma(h)
+// u_c, Phi(h) = e^{A h}, Gamma(h) = (integral over [0, h] of e^{A s} ds) B. Van Loan (1978, IEEE
+// Trans. Autom. Control 23(3), "Computing integrals involving the matrix exponential") obtains both
+// from one exponential of the augmented matrix: e^{[A B; 0 0] h} = [Phi(h) Gamma(h); 0 I]. Eigen's
+// exponential (Pade approximant with scaling and squaring, Higham 2005) is accurate to rounding, so
+// every output is exact to rounding whatever the interval; no right-hand side is evaluated. A run
+// meets few distinct interval lengths (the grid interval, the command path's switching offsets),
+// so the pairs are computed once per length and kept.
+class ExactSolver final : public Integrator::Solver {
+ public:
+  ExactSolver(LinearSystem system, const Eigen::VectorXd& command)
+      : system_(std::move(system)), command_(command), x_(system_.A.rows()), next_(x_.size()) {}
+
+  Eigen::Map<Eigen::VectorXd> state() override { return {x_.data(), x_.size()}; }
+  void start(Nanoseconds t) override { t_ = t; }
+  int evolve(Nanoseconds t_out, Nanoseconds, double& t_reached_s) override {
+    if (t_out != t_) {
+      const Transition& transition = transition_over(t_out - t_);
+      next_.noalias() = transition.phi * x_;
+      next_.noalias() += transition.gamma * command_;
+      x_.swap(next_);
+      t_ = t_out;
+    }
+    t_reached_s = ns_to_seconds(t_);
+    return 0;
+  }
+  std::string flag_name(int) const override { return "exact"; }
+  long rhs_evaluations() const override { return 0; }
+
+ private:
+  struct Transition {
+    Nanoseconds h;
+    Eigen::MatrixXd phi, gamma;
+  };
+  // More lengths than this (a command path switching at ever new offsets) are computed each time
+  // past the cache instead of growing it.
+  static constexpr std::size_t kCachedLengths = 16;
+
+  const Transition& transition_over(Nanoseconds h) {
+    for (const Transition& cached : cached_)
+      if (cached.h == h) return cached;
+    const Eigen::Index n = system_.A.rows(), m = system_.B.cols();
+    Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + m, n + m);
+    augmented.topLeftCorner(n, n) = system_.A;
+    augmented.topRightCorner(n, m) = system_.B;
+    const Eigen::MatrixXd exponential = (augmented * ns_to_seconds(h)).exp();
+    Transition computed{h, exponential.topLeftCorner(n, n), exponential.topRightCorner(n, m)};
+    if (cached_.size() < kCachedLengths) {
+      cached_.push_back(std::move(computed));
+      return cached_.back();
+    }
+    uncached_ = std::move(computed);
+    return uncached_;
+  }
+
+  LinearSystem system_;
+  const Eigen::VectorXd& command_;
+  Eigen::VectorXd x_, next_;
+  Nanoseconds t_ = 0;
+  std::vector<Transition> cached_;
+  Transition uncached_;
+};
+
 }  // namespace
 
 IntegratorParams load_integrator_params(const config::ParamReader& block,
                                         const IntegratorParams& defaults) {
   // In IntegrationMethod's order.
-  static const std::vector<std::string> methods = {"adams", "bdf", "dormand_prince"};
+  static const std::vector<std::string> methods = {"adams", "bdf", "dormand_prince", "exact"};
   IntegratorParams p = defaults;
   const std::string chosen =
       block.text("method", methods[static_cast<std::size_t>(defaults.method)], methods);
@@ -184,7 +263,13 @@ IntegratorParams load_integrator_params(const config::ParamReader& block,
 
 Integrator::Integrator(const PlantModel& model, IntegratorParams params)
     : model_(model), params_(params), command_(model.initial_command()) {
-  if (params.method == IntegrationMethod::dormand_prince) {
+  if (params.method == IntegrationMethod::exact) {
+    std::optional<LinearSystem> system = model.linear_system();
+    if (!system)
+      throw std::invalid_argument(
+          "the exact integrator needs a linear time-invariant model (plant.model linear)");
+    solver_ = std::make_unique<ExactSolver>(std::move(*system), command_);
+  } else if (params.method == IntegrationMethod::dormand_prince) {
     solver_ = std::make_unique<DormandPrinceSolver>(model_, command_, params_);
   } else {
     solver_ = std::make_unique<CvodeSolver>(model_, command_, params_);
@@ -196,7 +281,7 @@ Integrator::~Integrator() = default;
 void Integrator::reset(Nanoseconds t0, const Eigen::VectorXd& x0) {
   t_ = t0;
   solver_->state() = x0;
-  solver_->start(ns_to_seconds(t0));
+  solver_->start(t0);
   command_changed_ = false;
 }
 
@@ -215,7 +300,7 @@ std::optional<std::string> Integrator::advance(Nanoseconds t_out, Nanoseconds t_
   if (command_changed_) {
     // The input jumped at t_: only then is the solver re-initialised (CVodeReInit), so smooth
     // stretches keep its step-size history.
-    solver_->start(ns_to_seconds(t_));
+    solver_->start(t_);
     ++reinitialisations_;
     command_changed_ = false;
   }
@@ -223,7 +308,7 @@ std::optional<std::string> Integrator::advance(Nanoseconds t_out, Nanoseconds t_
     double t_reached = 0;
     // state() receives x(t_out); after the call at t_stop it is the state the next interval starts
     // from.
-    const int flag = solver_->evolve(ns_to_seconds(t_out), ns_to_seconds(t_stop), t_reached);
+    const int flag = solver_->evolve(t_out, t_stop, t_reached);
     if (flag < 0) {
       return "integration failed at t = " + config::format_double(t_reached) +
              " s: " + solver_->flag_name(flag);

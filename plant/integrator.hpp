@@ -7,6 +7,8 @@
 //                             bdf: CVODE BDF, Newton with a dense solver (stiff)
 //                             dormand_prince: ARKODE ERKStep, explicit Dormand-Prince 5(4), the
 //                               method of MATLAB's ode45 and Simulink's default solver (non-stiff)
+//                             exact: the matrix exponential of a linear time-invariant model
+//                               (PlantModel::linear_system), exact to rounding; tolerances unused
 //   plant.integrator.rtol     relative tolerance
 //   plant.integrator.atol     absolute tolerance
 //   plant.integrator.max_step_s  largest internal step (0: unlimited)
@@ -28,7 +30,8 @@
 
 namespace indisim::plant {
 
-enum class IntegrationMethod { adams, bdf, dormand_prince };  // the names of load_integrator_params
+// The names of load_integrator_params.
+enum class IntegrationMethod { adams, bdf, dormand_prince, exact };
 
 struct IntegratorParams {
   IntegrationMethod method = IntegrationMethod::adams;
@@ -43,6 +46,7 @@ IntegratorParams load_integrator_params(const config::ParamReader& integrator_bl
 
 class Integrator {
  public:
+  /// Throws std::invalid_argument for `exact` with a model that has no linear_system().
   Integrator(const PlantModel& model, IntegratorParams params);
   ~Integrator();
   Integrator(const Integrator&) = delete;

@@ -52,6 +52,11 @@ PlantSetup build_plant(const config::ParamReader& plant_block, std::uint64_t run
   setup.disturbances = std::make_unique<Disturbances>(
       load_disturbance_params(plant_block.child("disturbances")), run_seed);
   setup.model = entry->build(plant_block, setup.disturbances.get());
+  if (setup.integrator.method == IntegrationMethod::exact && !setup.model->linear_system()) {
+    plant_block.child("integrator")
+        .fail("method", "exact needs a linear time-invariant model (plant.model linear), not " +
+                            setup.model_name);
+  }
   return setup;
 }
 

@@ -31,6 +31,13 @@ struct ActuatorRange {
   double max = std::numeric_limits<double>::infinity();
 };
 
+/// A model whose derivatives are x' = A x + B u_c, linear in state and command and independent of
+/// time: between switching instants its solution is a matrix exponential (the `exact` integrator).
+struct LinearSystem {
+  Eigen::MatrixXd A;  // state_size() x state_size()
+  Eigen::MatrixXd B;  // state_size() x actuators().size()
+};
+
 class PlantModel {
  public:
   virtual ~PlantModel() = default;
@@ -67,6 +74,10 @@ class PlantModel {
   /// this is called.
   virtual std::optional<std::string> envelope_violation(
       const Eigen::Ref<const Eigen::VectorXd>& y) const = 0;
+
+  /// A and B when derivatives() is exactly x' = A x + B u_c for every t (no disturbances, no
+  /// limits); nullopt for every other model.
+  virtual std::optional<LinearSystem> linear_system() const { return std::nullopt; }
 };
 
 }  // namespace indisim::plant

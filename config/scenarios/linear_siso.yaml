@@ -15,9 +15,7 @@ plant:
   envelope:
     x_max: 1000
   integrator:
-    method: adams
-    rtol: 1.0e-10
-    atol: 1.0e-12
+    method: exact   # matrix exponential per hold interval; adams, bdf, dormand_prince integrate
 sensors:
   profile: ideal
 controller:

@@ -44,6 +44,17 @@ void LinearModel::outputs(double, const Eigen::Ref<const Eigen::VectorXd>& x,
   y.tail(n_u_) = params_.ideal_actuator ? command : x.tail(n_u_);
 }
 
+std::optional<LinearSystem> LinearModel::linear_system() const {
+  if (params_.ideal_actuator) return LinearSystem{params_.F, params_.G};
+  const int n = state_size();
+  LinearSystem system{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n_u_)};
+  system.A.topLeftCorner(n_x_, n_x_) = params_.F;
+  system.A.topRightCorner(n_x_, n_u_) = params_.G;
+  system.A.bottomRightCorner(n_u_, n_u_) = -params_.K_u.asDiagonal().toDenseMatrix();
+  system.B.bottomRows(n_u_) = params_.K_u.asDiagonal().toDenseMatrix();
+  return system;
+}
+
 std::optional<std::string> LinearModel::envelope_violation(
     const Eigen::Ref<const Eigen::VectorXd>& y) const {
   for (int i = 0; i < n_x_; ++i) {
@@ -63,7 +74,9 @@ RegisteredModel model() {
       .make = [](const LinearParams& params, const Disturbances*) -> std::unique_ptr<PlantModel> {
         return std::make_unique<LinearModel>(params);
       },
-      .integrator_defaults = IntegratorParams{}};
+      // Exact to rounding and a few matrix-vector products per grid interval; adams, bdf and
+      // dormand_prince stay selectable (the exactness tests compare them).
+      .integrator_defaults = IntegratorParams{.method = IntegrationMethod::exact}};
 }
 
 }  // namespace indisim::plant::linear

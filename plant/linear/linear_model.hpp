@@ -37,6 +37,8 @@ class LinearModel final : public PlantModel {
                Eigen::Ref<Eigen::VectorXd> y) const override;
   std::optional<std::string> envelope_violation(
       const Eigen::Ref<const Eigen::VectorXd>& y) const override;
+  /// Eqs. (13)-(14): A = [F G; 0 -diag(K_u)], B = [0; diag(K_u)]; ideal actuator A = F, B = G.
+  std::optional<LinearSystem> linear_system() const override;
 
   const LinearParams& params() const { return params_; }
 

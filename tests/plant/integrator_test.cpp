@@ -87,7 +87,75 @@ TEST_P(EveryMethod, PeriodEndStateFollowsTheExactZeroOrderHoldSolutionAcrossJump
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
                          ::testing::Values(IntegrationMethod::adams, IntegrationMethod::bdf,
-                                           IntegrationMethod::dormand_prince));
+                                           IntegrationMethod::dormand_prince,
+                                           IntegrationMethod::exact));
+
+// The exact method's every output, inside a period too, is the closed-form solution to rounding:
+// within 1e-13 relative (a few hundred roundings of 1.1e-16 over the 200 periods of an error that
+// the stable actuator damps and F = 2 amplifies by at most e^{F T} = 1.02 per period), and it
+// evaluates no right-hand side.
+TEST(ExactMethod, EveryOutputIsTheZeroOrderHoldSolutionToRounding) {
+  const ExactLinear plant;
+  IntegratorParams params;
+  params.method = IntegrationMethod::exact;
+  Integrator integrator(plant.model, params);
+  integrate_periods(
+      integrator, plant, 10,
+      [&](int k, const Eigen::VectorXd& start, Nanoseconds offset, const Eigen::VectorXd& x) {
+        const Eigen::Vector2d exact = plant.propagate(start, command_at(k), ns_to_seconds(offset));
+        for (int i = 0; i < 2; ++i) {
+          EXPECT_NEAR(x(i), exact(i), 1e-13 * std::max(1.0, std::abs(exact(i))))
+              << "state " << i << " period " << k << " offset " << offset;
+        }
+      });
+  EXPECT_EQ(integrator.rhs_evaluations(), 0);
+}
+
+class TightTolerance : public ::testing::TestWithParam<double> {};
+
+// CVODE Adams at rtol 1e-12 to 1e-9 (atol rtol / 100) converges on the exact method: started from
+// the exact state at each period, its outputs (three per period) differ from the exact ones by
+// at most 10 rtol max(1, |x|). CVODE bounds its local error estimate by rtol in the weighted RMS
+// norm of every step; a 10 ms period takes a few steps, and the estimate may understate the true
+// local error a few times, hence the factor 10. So the exact method is what CVODE approaches when
+// its tolerances are tightened.
+TEST_P(TightTolerance, AdamsAgreesWithTheExactMethod) {
+  const double rtol = GetParam();
+  const ExactLinear plant;
+  IntegratorParams adams_params;
+  adams_params.rtol = rtol;
+  adams_params.atol = rtol / 100;
+  IntegratorParams exact_params;
+  exact_params.method = IntegrationMethod::exact;
+  Integrator adams(plant.model, adams_params);
+  Integrator exact(plant.model, exact_params);
+  Eigen::VectorXd x_exact = plant.model.initial_state();
+  x_exact << 0.1, 0.0;
+  exact.reset(0, x_exact);
+  Eigen::VectorXd x_adams = x_exact;
+  double largest_difference = 0;
+  for (int k = 0; k < kPeriods; ++k) {
+    const double u_c = command_at(k);
+    const Nanoseconds t_start = k * kPeriod;
+    adams.reset(t_start, x_exact);
+    adams.hold_command(std::span<const double>(&u_c, 1));
+    exact.hold_command(std::span<const double>(&u_c, 1));
+    for (int j = 1; j <= 3; ++j) {
+      const Nanoseconds t = t_start + kPeriod * j / 3;
+      ASSERT_FALSE(adams.advance(t, t_start + kPeriod, x_adams));
+      ASSERT_FALSE(exact.advance(t, t_start + kPeriod, x_exact));
+      for (int i = 0; i < 2; ++i) {
+        const double difference = std::abs(x_adams(i) - x_exact(i));
+        largest_difference = std::max(largest_difference, difference);
+        EXPECT_LE(difference, 10 * rtol * std::max(1.0, std::abs(x_exact(i))))
+            << "state " << i << " period " << k << " output " << j;
+      }
+    }
+  }
+  EXPECT_GT(largest_difference, 0.0);  // two different computations, not one
+}
+
+INSTANTIATE_TEST_SUITE_P(Rtol, TightTolerance, ::testing::Values(1e-12, 1e-11, 1e-10, 1e-9));
 
 // Dormand-Prince outputs inside a step come from the cubic Hermite interpolant: each is within its
 // error bound h^4/384 max|z''''| of the exact solution, with h <= T (no step crosses a period end)

@@ -51,6 +51,22 @@ TEST(PlantRegistry, UnknownModelListsTheRegisteredNames) {
   }
 }
 
+// plant.integrator.method exact needs a linear time-invariant model: the linear model takes it, a
+// nonlinear one (the missile) is refused with the key's path.
+TEST(PlantRegistry, ExactIntegratorOnlyForALinearModel) {
+  config::LoadContext context;
+  EXPECT_EQ(
+      build_from_text("{model: linear, integrator: {method: exact}}", context).integrator.method,
+      IntegrationMethod::exact);
+  try {
+    build_from_text("{model: missile, integrator: {method: exact}}", context);
+    ADD_FAILURE() << "a nonlinear model was accepted with the exact integrator";
+  } catch (const config::ConfigError& error) {
+    EXPECT_EQ(error.key_path(), "plant.integrator.method");
+    EXPECT_NE(error.reason().find("linear"), std::string::npos) << error.what();
+  }
+}
+
 // A key of a model that is not selected is left unread: a warning from a file, an error when given
 // with --set; a key no model reads is an error.
 TEST(PlantRegistry, OtherModelsKeysWarnAndUnknownKeysFail) {
