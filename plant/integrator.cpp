@@ -23,6 +23,37 @@ void check(int flag, const char* what) {
                              ")");
 }
 
+// z = c_0 x_0 + c_1 x_1 + ... + c_{k-1} x_{k-1}: every stage of ARKODE's explicit Runge-Kutta step
+// and its Hermite interpolant at every truth grid point. Debian's SUNDIALS builds its serial vector
+// without optimisation (every operand through the stack: about 25 instructions per element and
+// term, 44 % of a Citation period). Unset, N_VLinearCombination composes N_VScale(c_0, x_0, z) and
+// then N_VLinearSum(c_i, x_i, 1, z, z), i.e. z = c_0 x_0 and z = z + c_i x_i in order for each
+// element; this is the same arithmetic, compiled with the project's flags (-ffp-contract=off: no
+// fused multiply-add), so the results are the same to the bit. An x_i (i >= 1) that is z itself
+// would be read after the update: that case is left to the composition.
+int linear_combination(int count, sunrealtype* c, N_Vector* x, N_Vector z) {
+  bool composed = false;
+  for (int i = 1; i < count && !composed; ++i) composed = x[i] == z;
+  if (composed) {
+    N_VScale_Serial(c[0], x[0], z);
+    for (int i = 1; i < count; ++i) N_VLinearSum_Serial(c[i], x[i], 1.0, z, z);
+    return 0;
+  }
+  // NV_DATA_S and NV_LENGTH_S read the serial vector's content directly: the accessor functions
+  // are unoptimised calls too.
+  double* out = NV_DATA_S(z);
+  const sunindextype n = NV_LENGTH_S(z);
+  const double* first = NV_DATA_S(x[0]);
+  const double first_coefficient = c[0];
+  for (sunindextype j = 0; j < n; ++j) out[j] = first_coefficient * first[j];
+  for (int i = 1; i < count; ++i) {
+    const double* term = NV_DATA_S(x[i]);
+    const double coefficient = c[i];
+    for (sunindextype j = 0; j < n; ++j) out[j] = out[j] + coefficient * term[j];
+  }
+  return 0;
+}
+
 }  // namespace
 
 // What the integrator needs of a method: start from a state, run to an output time without passing
@@ -54,6 +85,8 @@ class SundialsSolver : public Integrator::Solver {
     check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
     y_ = N_VNew_Serial(model.state_size(), context_);
     if (y_ == nullptr) throw std::runtime_error("SUNDIALS: N_VNew_Serial failed");
+    // Set before the package clones y_ for its workspace: clones copy the operations.
+    y_->ops->nvlinearcombination = linear_combination;
   }
   ~SundialsSolver() override {
     N_VDestroy(y_);

@@ -78,17 +78,18 @@ double surface_rate(double command, double position, double bandwidth,
 struct CitationModel::Evaluation {
   StateVector xdot;
   Eigen::Matrix3d body_to_earth;
-  Eigen::Vector3d euler;           // rad
-  Eigen::Vector3d specific_force;  // m/s^2, body
-  double airspeed = 0;             // m/s
-  double alpha = 0;                // rad
-  double beta = 0;                 // rad
-  Eigen::Vector3d surfaces;        // rad, the surface positions acting on the aerodynamics
+  Eigen::Quaterniond unit_attitude;  // body -> NED
+  Eigen::Vector3d specific_force;    // m/s^2, body
+  double airspeed = 0;               // m/s
+  double alpha = 0;                  // rad
+  double beta = 0;                   // rad
+  Eigen::Vector3d surfaces;          // rad, the surface positions acting on the aerodynamics
 };
 
 CitationModel::CitationModel(const CitationParams& params, const Disturbances* disturbances)
     : params_(params),
       disturbances_(disturbances),
+      active_disturbances_(disturbances != nullptr && disturbances->any() ? disturbances : nullptr),
       inertia_(inertia_matrix(params.mass)),
       inverse_inertia_(inertia_.inverse()),
       actuator_layout_(vehicles::citation::actuator_signals()),
@@ -134,12 +135,12 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
   out.surfaces = surfaces;
   const Eigen::Quaterniond attitude(x[kQuatW], x[kQuatX], x[kQuatY], x[kQuatZ]);
   const Eigen::Quaterniond unit_attitude = attitude.normalized();
+  out.unit_attitude = unit_attitude;
   out.body_to_earth = unit_attitude.toRotationMatrix();
-  out.euler = euler_angles(unit_attitude);
   const double altitude = -x[kDown];
 
   const BodyDisturbances disturbance =
-      body_disturbances(with_disturbances ? disturbances_ : nullptr, t_s, out.body_to_earth);
+      body_disturbances(with_disturbances ? active_disturbances_ : nullptr, t_s, out.body_to_earth);
 
   // Everything aerodynamic sees the velocity and rates relative to the air mass.
   const Eigen::Vector3d air_velocity = disturbance.air_velocity(velocity);
@@ -286,7 +287,9 @@ void CitationModel::outputs(double t_s, const Eigen::Ref<const Eigen::VectorXd>&
   Evaluation evaluation;
   evaluate(t_s, x, command, true, evaluation);
   y.segment<3>(kTruthP) = x.segment<3>(kP);
-  y.segment<3>(kTruthPhi) = evaluation.euler;
+  // Only the truth needs the Euler angles (three inverse trigonometric functions): the derivatives
+  // use the quaternion.
+  y.segment<3>(kTruthPhi) = euler_angles(evaluation.unit_attitude);
   y[kTruthV] = evaluation.airspeed;
   y[kTruthAlpha] = evaluation.alpha;
   y[kTruthBeta] = evaluation.beta;

@@ -134,6 +134,9 @@ class CitationModel final : public PlantModel {
 
   CitationParams params_;
   const Disturbances* disturbances_;
+  // disturbances_ when it has any (wind, turbulence, forces or moments), else null: the right-hand
+  // side then skips evaluating a dozen zero time functions at every call.
+  const Disturbances* active_disturbances_;
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inverse_inertia_;
   SignalLayout actuator_layout_;
