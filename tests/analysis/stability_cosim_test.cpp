@@ -1,16 +1,20 @@
-// Integration tests: the co-simulation of seed 000's Fig. 1 loop (`indisim run
-// config/scenarios/linear_siso.yaml --mode inprocess`), classified by the trace classifier, agrees
-// with the exact sampled-data analysis (orchestrator/analysis/stability_map.hpp) on coarse grids
-// of every seed 000 map. Each cell is one run of 10 s simulated time (at least 50 control steps
-// at T = 0.2 s, windows of 2.5 s, longer than the slowest oscillation of the stable cells, about
-// 1.4 s at K_u = 3).
+// Integration tests: the co-simulation of seed 000's Fig. 1 loop
+// (config/scenarios/linear_siso.yaml; a map's cells as one `indisim batch` sweep, single cases with
+// `indisim run --mode inprocess`), classified by the trace classifier, agrees with the exact
+// sampled-data analysis (orchestrator/analysis/stability_map.hpp) on coarse grids of every seed 000
+// map. Each cell is one run of 10 s simulated time (at least 50 control steps at T = 0.2 s, windows
+// of 2.5 s, longer than the slowest oscillation of the stable cells, about 1.4 s at K_u = 3).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <random>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "orchestrator/analysis/stability_map.hpp"
@@ -80,25 +84,91 @@ IndiLoopParams scenario_loop(const std::vector<std::string>& assignments) {
   return load_indi_loop_params(config::ParamReader(root, "", context));
 }
 
+// The scenario key and value that set `axis` to `value`.
+std::pair<std::string, double> axis_key(MapAxis axis, double value) {
+  if (axis == MapAxis::gamma) return {"controller.G_hat_scale", 1.0 / value};
+  return {map_axis_column(axis), value};
+}
+
 std::string axis_assignment(MapAxis axis, double value) {
-  if (axis == MapAxis::gamma) return "controller.G_hat_scale=" + config::format_double(1.0 / value);
-  return map_axis_column(axis) + "=" + config::format_double(value);
+  const auto [key, scenario_value] = axis_key(axis, value);
+  return key + "=" + config::format_double(scenario_value);
+}
+
+// run_id -> status of a batch's results.csv (both come before any quoted field).
+std::map<int, std::string> batch_statuses(const fs::path& results) {
+  std::ifstream in(results);
+  std::map<int, std::string> statuses;
+  std::string line;
+  std::getline(in, line);  // header: run_id,seed,status,...
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string run_id, seed, status;
+    std::getline(fields, run_id, ',');
+    std::getline(fields, seed, ',');
+    std::getline(fields, status, ',');
+    statuses[std::stoi(run_id)] = status;
+  }
+  return statuses;
 }
 
 // Simulates every cell of the map over the scenario with `fixed` assignments and returns the
-// agreement on the cells not adjacent to the analytical boundary.
+// agreement on the cells not adjacent to the analytical boundary. The cells are one `indisim batch`
+// sweep (docs/reference/batches.md) over the two axes, whose run i is cell i (both x slowest,
+// stability_map.hpp): one set of component processes flies all 25 runs, so a cell costs its
+// physics rather than a start and a shutdown of its own. A run that did not complete (a missed
+// heartbeat under load) says nothing about stability and is flown again alone.
 MapAgreement simulate_map(const std::vector<std::string>& fixed, const AxisGrid& x,
                           const AxisGrid& y) {
   const StabilityMap map = evaluate_stability_map(scenario_loop(fixed), x, y);
   const ScratchDir scratch;
+  const auto sweep_values = [](const AxisGrid& grid) {
+    std::string key, values;
+    for (const double value : grid.values()) {
+      const auto [name, scenario_value] = axis_key(grid.axis, value);
+      key = name;
+      values += (values.empty() ? "" : ", ") + config::format_double(scenario_value);
+    }
+    return key + ": [" + values + "]";
+  };
+  const fs::path batch_file = scratch.path() / "batch.yaml";
+  {
+    std::ofstream batch(batch_file);
+    batch << "base: " << kScenario << "\nset: {duration_s: 10";
+    for (const std::string& assignment : fixed) {
+      const auto equals = assignment.find('=');
+      batch << ", " << assignment.substr(0, equals) << ": " << assignment.substr(equals + 1);
+    }
+    batch << "}\nsweep: {" << sweep_values(x) << ", " << sweep_values(y) << "}\n";
+  }
+  const fs::path out = scratch.path() / "batch";
+  const std::string command = std::string(INDISIM_BINARY) + " batch " + batch_file.string() +
+                              " --out " + out.string() + " --keep-traces all > " + out.string() +
+                              ".log 2>&1";
+  // Runs that failed are flown again below; a batch that wrote no results (its lanes did not start
+  // under load) is repeated once, then an error.
+  for (int attempt = 0; attempt < 2 && !fs::exists(out / "results.csv"); ++attempt)
+    std::system(command.c_str());
+  if (!fs::exists(out / "results.csv")) {
+    std::ifstream log(out.string() + ".log"), spec(batch_file);
+    std::stringstream text;
+    text << spec.rdbuf() << log.rdbuf();
+    throw std::runtime_error("'" + command + "' wrote no results:\n" + text.str());
+  }
+  const std::map<int, std::string> statuses = batch_statuses(out / "results.csv");
   std::vector<bool> simulated;
-  int index = 0;
-  for (const MapCell& cell : map.cells) {
-    std::vector<std::string> assignments = fixed;
-    assignments.push_back(axis_assignment(x.axis, cell.x));
-    assignments.push_back(axis_assignment(y.axis, cell.y));
-    const TraceVerdict verdict =
-        simulate(assignments, scratch.path() / ("cell" + std::to_string(index++)));
+  for (std::size_t index = 0; index < map.cells.size(); ++index) {
+    const MapCell& cell = map.cells[index];
+    const auto status = statuses.find(static_cast<int>(index));
+    TraceVerdict verdict;
+    if (status != statuses.end() && status->second == "completed") {
+      verdict = classify_run(out / "traces" / std::to_string(index), {"x"}, {});
+    } else {
+      std::vector<std::string> assignments = fixed;
+      assignments.push_back(axis_assignment(x.axis, cell.x));
+      assignments.push_back(axis_assignment(y.axis, cell.y));
+      verdict = simulate(assignments, scratch.path() / ("cell" + std::to_string(index)));
+    }
     simulated.push_back(verdict.stable);
     if (verdict.stable != cell.stable())
       std::cout << "disagreement: " << map_axis_column(x.axis) << "=" << cell.x << " "
