@@ -32,6 +32,7 @@ add_executable(indisim
   cli/main.cpp
   cli/node_command.cpp
   cli/plot_command.cpp
+  cli/pki_command.cpp
   cli/report_command.cpp
   cli/run_command.cpp
   cli/swap_command.cpp

@@ -9,6 +9,7 @@ add_library(indisim_dds STATIC
   node_support.cpp
   participant.cpp
   run_messages.cpp
+  security.cpp
 )
 target_include_directories(indisim_dds PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(indisim_dds PUBLIC indisim_common indisim_idl fastrtps fastcdr spdlog::spdlog Threads::Threads)
+target_link_libraries(indisim_dds PUBLIC indisim_common indisim_idl fastrtps fastcdr OpenSSL::Crypto spdlog::spdlog Threads::Threads)

@@ -14,9 +14,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <tuple>
 
 #include "common/dds/qos_profiles.hpp"
+#include "common/dds/security.hpp"
 
 namespace indisim::dds {
 
@@ -179,7 +181,18 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     throw std::runtime_error("the QoS profiles have no participant profile indisim_participant");
   }
   apply_discovery(qos, discovery_from_environment(), options.domain);
+  std::optional<SecurityFiles> security;
+  if (const auto dir = security_dir_from_environment()) {
+    security = security_files(*dir, security_role(options.name));
+    verify_security_files(*security);
+    apply_security(qos, *security);
+  }
   participant_ = factory->create_participant(static_cast<DomainId_t>(options.domain), qos);
+  if (participant_ == nullptr && security) {
+    throw SecurityError(security->certificate.parent_path(),
+                        "Fast DDS refused to create a secure participant with these files (its "
+                        "log above says why)");
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create the DDS participant on domain " +
                              std::to_string(options.domain));
@@ -194,6 +207,7 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw std::runtime_error("cannot create the DDS publisher or subscriber");
   }
+  if (security) verify_participant_security(*participant_, *publisher_, *security);
 }
 
 Participant::~Participant() {

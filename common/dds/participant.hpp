@@ -7,7 +7,8 @@
 //
 // Discovery: multicast by default; where multicast does not reach (no default route, clouds,
 // containers) initial peers or a Fast DDS Discovery Server client, chosen by the environment of the
-// process (INDISIM_DDS_PEERS, INDISIM_DISCOVERY_SERVER), so child processes inherit it.
+// process (INDISIM_DDS_PEERS, INDISIM_DISCOVERY_SERVER), so child processes inherit it. Security
+// (DDS-Security, common/dds/security.hpp) likewise, from INDISIM_SECURITY_DIR.
 #pragma once
 
 #include <atomic>
@@ -67,6 +68,8 @@ Discovery discovery_from_environment();
 struct ParticipantOptions {
   int domain = 0;
   std::uint32_t session = 0;  // 0: serve any session (partition wildcard)
+  /// The participant's role ("plant", "controller:NAME", ...): with a security directory
+  /// (common/dds/security.hpp) the certificate and permissions it uses.
   std::string name = "indisim";
   /// Every peer is in this process (inprocess mode): step traffic uses the "step_local" profile.
   bool local_only = false;

@@ -29,6 +29,7 @@ void register_batch_command(CLI::App& app, int& exit_code) {
                    "seconds to wait for the --workers (default 30; then exit 1)")
       ->check(CLI::PositiveNumber);
   add_discovery_options(*command);
+  add_security_option(*command, {"batch", "orchestrator", "plant", "sensors", "controller"});
   command->add_option("--runs-per-lane", options->runs_per_lane, "runs each lane steps at once")
       ->check(CLI::Range(1, 4096));
   command->add_flag("--resume", options->resume,

@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <string>
+#include <vector>
 
 #include "orchestrator/exit_codes.hpp"
 
@@ -17,6 +19,11 @@ void install_interrupt_handlers();
 /// `command`: a given value is checked (exit 2 when bad) and put into the environment, where every
 /// participant of this process and of its children reads it.
 void add_discovery_options(CLI::App& command);
+/// Adds --secure DIR (common/dds/security.hpp) to `command`: the files of each of `roles` (those
+/// of the participants this command and its children create) are verified (exit 2 naming the bad
+/// file) and DIR is put into the environment, where every participant of this process and of its
+/// children reads it.
+void add_security_option(CLI::App& command, std::vector<std::string> roles);
 
 void register_run_command(CLI::App& app, int& exit_code);
 void register_node_command(CLI::App& app, int& exit_code);
@@ -25,5 +32,6 @@ void register_swap_command(CLI::App& app, int& exit_code);
 void register_batch_command(CLI::App& app, int& exit_code);
 void register_report_command(CLI::App& app, int& exit_code);
 void register_plot_command(CLI::App& app, int& exit_code);
+void register_pki_command(CLI::App& app, int& exit_code);
 
 }  // namespace indisim::cli

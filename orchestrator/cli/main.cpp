@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/config.hpp"
+#include "common/dds/security.hpp"
 #include "orchestrator/cli/analyze_command.hpp"
 #include "orchestrator/cli/commands.hpp"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   indisim::cli::register_batch_command(app, exit_code);
   indisim::cli::register_report_command(app, exit_code);
   indisim::cli::register_plot_command(app, exit_code);
+  indisim::cli::register_pki_command(app, exit_code);
   indisim::analysis::register_analyze_commands(app);
   try {
     app.parse(argc, argv);
@@ -26,6 +28,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : indisim::kExitUsage;
   } catch (const indisim::config::ConfigError& error) {
     std::cerr << "indisim: configuration error: " << error.what() << "\n";
+    return indisim::kExitUsage;
+  } catch (const indisim::dds::SecurityError& error) {
+    std::cerr << "indisim: security: " << error.what() << "\n";
     return indisim::kExitUsage;
   } catch (const std::exception& error) {
     std::cerr << "indisim: " << error.what() << "\n";

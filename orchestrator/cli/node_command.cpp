@@ -2,6 +2,7 @@
 // children of `indisim run --mode processes`, hot-plugged controllers); `indisim node worker`: a
 // host offering batch lanes.
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "common/component_names.hpp"
 #include "common/dds/participant.hpp"
+#include "common/dds/security.hpp"
 #include "controller/node/controller_node.hpp"
 #include "orchestrator/batch/worker.hpp"
 #include "orchestrator/cli/commands.hpp"
@@ -47,6 +49,12 @@ std::function<void(const std::string&)> set_discovery(const std::string& option,
 
 int serve_worker(const batch::WorkerOptions& options) {
   install_interrupt_handlers();
+  if (!dds::security_dir_from_environment()) {
+    std::fprintf(stderr,
+                 "indisim node worker: warning: without --secure, anyone who reaches DDS domain %d "
+                 "can run processes on this host through its lanes\n",
+                 options.domain);
+  }
   std::filesystem::create_directories(options.log_dir);
   batch::Worker worker(options);
   worker.serve([] { return interrupt_signal != 0; });
@@ -74,7 +82,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<dds::NodeOptions>();
   CLI::App* node = app.add_subcommand("node", "run one component alone");
   node->require_subcommand(1);
-  auto add_common = [options](CLI::App* command) {
+  auto add_common = [options](CLI::App* command, const std::string& role) {
     command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
     command->add_option("--session", options->session,
                         "serve only this invocation and exit with it (0: serve any)");
@@ -83,18 +91,19 @@ void register_node_command(CLI::App& app, int& exit_code) {
                      "test only: sleep before each output")
         ->check(CLI::NonNegativeNumber);
     add_discovery_options(*command);
+    add_security_option(*command, {role});
   };
   CLI::App* plant = node->add_subcommand("plant", "the plant (vehicle dynamics, command path)");
-  add_common(plant);
+  add_common(plant, "plant");
   plant->callback(
       [options, &exit_code] { exit_code = serve(plant::make_plant_node, "plant", *options); });
   CLI::App* sensors = node->add_subcommand("sensors", "the sensor and data-bus emulator");
-  add_common(sensors);
+  add_common(sensors, "sensors");
   sensors->callback([options, &exit_code] {
     exit_code = serve(sensors::make_sensors_node, "sensors", *options);
   });
   CLI::App* controller = node->add_subcommand("controller", "a controller");
-  add_common(controller);
+  add_common(controller, "controller");
   controller->add_option("--name", options->controller_name,
                          "controller: the `controller` block, or NAME for `controllers.NAME`");
   auto join = std::make_shared<std::string>();
@@ -155,6 +164,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
   worker->add_option("--log-dir", worker_options->log_dir,
                      "component logs, lane<N>-<component>.log (default out/worker)");
   add_discovery_options(*worker);
+  add_security_option(*worker, {"worker", "plant", "sensors", "controller"});
   worker->callback([worker_options, &exit_code] { exit_code = serve_worker(*worker_options); });
 }
 

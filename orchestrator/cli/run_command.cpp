@@ -64,6 +64,11 @@ void add_run_options(CLI::App& command, RunOptions& options, bool with_mode) {
   command.add_option("--test-slow", options.test_slow,
                      "test only: COMPONENT:MICROSECONDS sleep per step");
   add_discovery_options(command);
+  if (with_mode) {
+    add_security_option(command, {"orchestrator", "plant", "sensors", "controller"});
+  } else {
+    add_security_option(command, {"orchestrator"});
+  }
 }
 
 }  // namespace

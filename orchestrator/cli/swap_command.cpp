@@ -29,6 +29,8 @@ void register_swap_command(CLI::App& app, int& exit_code) {
   command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
   command->add_option("--timeout", options->timeout_s, "seconds to wait for the answer")
       ->check(CLI::PositiveNumber);
+  add_discovery_options(*command);
+  add_security_option(*command, {"swap"});
   command->callback([options, &exit_code] {
     const auto key = dds::parse_run_id(options->run);
     if (!key)

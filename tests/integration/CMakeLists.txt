@@ -29,6 +29,11 @@ target_compile_definitions(integration_test PRIVATE
 indisim_add_test(NAME foreign_sample_test LABEL integration SERIAL TIMEOUT 180
   SOURCES foreign_sample_test.cpp
   LIBS indisim_dds)
+# Runs under DDS-Security against participants with flawed credentials, and flawed security
+# directories; one process, so the PKI is made once.
+indisim_add_test(NAME security_test LABEL integration SERIAL ONE_PROCESS TIMEOUT 300
+  SOURCES security_test.cpp
+  LIBS indisim_dds)
 # Hardening against faults and bad input (exit codes, damaged stores, unwritable outputs, leaks).
 indisim_add_test(NAME hardening_test LABEL integration SERIAL TIMEOUT 300
   SOURCES hardening_test.cpp)
