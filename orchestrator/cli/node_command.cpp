@@ -52,7 +52,7 @@ int serve_worker(const batch::WorkerOptions& options) {
   if (!dds::security_dir_from_environment()) {
     std::fprintf(stderr,
                  "indisim node worker: warning: without --secure, anyone who reaches DDS domain %d "
-                 "can run processes on this host through its lanes\n",
+                 "can run simulations on the lanes of this host\n",
                  options.domain);
   }
   std::filesystem::create_directories(options.log_dir);

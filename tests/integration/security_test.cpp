@@ -7,6 +7,7 @@
 // with `indisim pki init` and the openssl tool.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -340,6 +341,66 @@ TEST_F(SecureRun, KeepsOutAParticipantWithAMisspelledSecurityProperty) {
     if (name == "dds.sec.access.plugin") name = "dds.sec.acces.plugin";
   }
   expect_kept_out("misspelled_run", properties, true);
+}
+
+// A batch of two short runs of the linear demo in `dir`.
+fs::path write_batch(const fs::path& dir) {
+  const fs::path file = dir / "batch.yaml";
+  std::ofstream(file) << "base: " << scenario_path("linear_siso") << "\n"
+                      << "set: { duration_s: 1 }\n"
+                      << "sweep: { controller.K_x: [5, 7] }\n";
+  return file;
+}
+
+// A worker started with --secure gives its lanes to a secure batch of its PKI and to no other: the
+// same batch without --secure finds no worker within its timeout (exit 1, nothing run), with it
+// the batch runs both runs on the worker's lane.
+TEST_F(SecureRun, ASecureWorkerServesOnlyASecureBatch) {
+  const fs::path dir = *root_ / "worker";
+  fs::create_directories(dir / "worker_log");
+  const fs::path batch = write_batch(dir);
+  IndisimProcess worker(
+      {"node", "worker", "--lanes", "1", "--domain", std::to_string(kDomain), "--log-dir",
+       (dir / "worker_log").string(), "--secure", secure_dir().string()},
+      dir / "worker_log");
+  const std::vector<std::string> batch_arguments = {
+      "batch", batch.string(),      "--lanes", "0",        "--workers",
+      "1",     "--workers-timeout", "4",       "--domain", std::to_string(kDomain)};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> arguments = batch_arguments;
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return arguments;
+  };
+  fs::create_directories(dir / "plain");
+  const Completed plain = run_indisim(with({"--out", (dir / "plain").string()}), dir / "plain", 60);
+  EXPECT_EQ(plain.exit_code, 1) << plain.standard_error;
+  fs::create_directories(dir / "secure");
+  const Completed secure =
+      run_indisim(with({"--out", (dir / "secure").string(), "--secure", secure_dir().string()}),
+                  dir / "secure", 60);
+  EXPECT_EQ(secure.exit_code, 0) << secure.standard_error;
+  const std::string results = read_text(dir / "secure" / "results.csv");
+  EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 3) << results;
+  kill(worker.pid(), SIGTERM);
+  EXPECT_EQ(worker.wait(20), 0);
+  EXPECT_EQ(worker.standard_error().find("warning"), std::string::npos);
+}
+
+// Without --secure a worker says on stderr that anyone on its domain can use it.
+TEST_F(SecureRun, AWorkerWithoutSecureWarnsThatAnyoneCanUseIt) {
+  const fs::path dir = *root_ / "plain_worker";
+  fs::create_directories(dir);
+  IndisimProcess worker({"node", "worker", "--lanes", "1", "--domain", std::to_string(kDomain),
+                         "--log-dir", dir.string()},
+                        dir);
+  bool warned = false;
+  for (int i = 0; i < 500 && !warned; ++i) {
+    warned = worker.standard_error().find("warning: without --secure, anyone") != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(warned) << worker.standard_error();
+  kill(worker.pid(), SIGTERM);
+  EXPECT_EQ(worker.wait(20), 0);
 }
 
 // What the check of indisim's participants (dds::verify_participant_security) says of a
