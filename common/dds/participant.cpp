@@ -186,6 +186,11 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     security = security_files(*dir, security_role(options.name));
     verify_security_files(*security);
     apply_security(qos, *security);
+    // Fast DDS delivers within a process only between GUIDs that say they are of the same
+    // process, and authentication replaces that part of the GUID by the certificate's hash: secure
+    // samples always cross the transport, where the best-effort "step_local" profile could lose
+    // them, so secure participants keep the reliable "step" profile.
+    local_only_ = false;
   }
   participant_ = factory->create_participant(static_cast<DomainId_t>(options.domain), qos);
   if (participant_ == nullptr && security) {

@@ -247,8 +247,10 @@ class SecureRun : public ::testing::Test {
 TempDir* SecureRun::root_ = nullptr;
 Completed* SecureRun::reference_ = nullptr;
 
-// --secure runs to completion with the same numbers as the demo without it: security changes no
-// sample, only how it travels.
+// --secure runs to completion with the same numbers as the run without it, in both modes: security
+// changes no sample, only how it travels. In process the 4000 steps of the Citation scenario also
+// show that no sample is lost when every participant is in one process (secure samples always cross
+// the transport there).
 TEST_F(SecureRun, CompletesWithTheTraceOfAPlainRun) {
   const fs::path plain = *root_ / "plain";
   ASSERT_EQ(run_scenario(scenario_path("linear_siso"), plain,
@@ -256,6 +258,17 @@ TEST_F(SecureRun, CompletesWithTheTraceOfAPlainRun) {
                 .exit_code,
             0);
   EXPECT_TRUE(read_text(plain / "trace.csv") == read_text(*root_ / "reference" / "trace.csv"));
+  const std::vector<std::string> in_process = {"--mode", "inprocess", "--domain",
+                                               std::to_string(kDomain)};
+  ASSERT_EQ(
+      run_scenario(scenario_path("citation_3211"), *root_ / "citation_plain", in_process).exit_code,
+      0);
+  std::vector<std::string> secure = in_process;
+  secure.insert(secure.end(), {"--secure", secure_dir().string()});
+  const Completed run = run_scenario(scenario_path("citation_3211"), *root_ / "citation", secure);
+  ASSERT_EQ(run.exit_code, 0) << run.standard_output << run.standard_error;
+  EXPECT_TRUE(read_text(*root_ / "citation" / "trace.csv") ==
+              read_text(*root_ / "citation_plain" / "trace.csv"));
 }
 
 // A participant without any security on the run's domain and partition.
