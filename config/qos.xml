@@ -1,6 +1,9 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- indisim QoS: one profile per traffic class, loaded explicitly (never from the working directory).
-     participant: lease 2 s, announcements every 0.5 s, so a dead process is noticed within seconds.
+     participant: lease 3.5 s, the default timeouts.heartbeat_s (2.5 s) + 1 s, announcements every 0.5 s;
+              indisim run and batch replace the lease by their scenarios' heartbeat timeout + 1 s
+              (INDISIM_DDS_LEASE_S, common/dds/participant.hpp says why), so that a silent peer is
+              reported by the heartbeat watchdog before discovery drops its matches.
      step:    lockstep data (truth, measurement, command frames, grants): RELIABLE, VOLATILE, KEEP_ALL,
               heartbeat 50 ms so one lost packet costs 50 ms, not 3 s; synchronous publication. The
               frames of a session travel in one instance (each sample holds the runs that advanced
@@ -29,7 +32,7 @@
       <rtps>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>2</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseDuration><sec>3</sec><nanosec>500000000</nanosec></leaseDuration>
             <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>

@@ -7,6 +7,7 @@ set(INDISIM_IDL_TYPES
   ActuatorCommands
   ComponentStatus
   ConfigBlock
+  ControllerWriter
   LaneRequest
   LaneState
   MeasurementFrame

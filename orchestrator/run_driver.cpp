@@ -179,6 +179,8 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
   std::fflush(stdout);
 
   clean_stale_shared_memory_at_start();
+  // Before any participant or child exists: they all announce a lease the heartbeat watch fits.
+  dds::set_lease_for(scenario->timeouts.heartbeat_s);
   ProcessSupervisor supervisor;
   const bool in_process = request.spawn_components && request.in_process;
   if (request.spawn_components && !request.in_process) {

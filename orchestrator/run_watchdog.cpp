@@ -4,6 +4,7 @@
 
 #include "common/component_names.hpp"
 #include "common/config.hpp"
+#include "common/dds/node_support.hpp"
 
 namespace indisim::orchestrator {
 
@@ -83,12 +84,21 @@ std::optional<std::string> RunWatchdog::stalled(Clock::time_point now, const std
 
 std::vector<std::string> RunWatchdog::silent(Clock::time_point now,
                                              const std::string& in_charge) const {
+  // Once one component is silent past the timeout, every other one that has missed two
+  // heartbeats is silent too: a cut silences them at the same instant, but their heartbeats'
+  // phases differ by up to a period, so the others would pass the timeout up to a period later,
+  // and naming only the first would blame it alone.
+  constexpr double kMissed_s = 2 * std::chrono::duration<double>(dds::kHeartbeatPeriod).count();
   std::vector<std::string> out;
+  bool any_past_timeout = false;
   for (const auto& [name, seen] : components_) {
     if (controller_of_component(name) && name != in_charge) continue;
-    if (seen.heard && seconds_between(seen.last_heard, now) > timeouts_.heartbeat_s)
-      out.push_back(name);
+    if (!seen.heard) continue;
+    const double silence = seconds_between(seen.last_heard, now);
+    if (silence > kMissed_s) out.push_back(name);
+    any_past_timeout = any_past_timeout || silence > timeouts_.heartbeat_s;
   }
+  if (!any_past_timeout) out.clear();
   return out;
 }
 

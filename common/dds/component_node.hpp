@@ -22,6 +22,11 @@
 //                  runs per message"). A sample the writer refuses fails the runs it carries.
 //   RUN_END        status DONE with the run's lockstep counters; the run's state is released.
 //   RUN_SHUTDOWN   a node started for one session stops serving (state() shut_down).
+// Writers: the participant whose RUN_CONFIGURE configured a run is its orchestrator; a RUN_END or
+// a further input (run_input: the plant's grants) of the run from any other participant fails the
+// run ("unexpected writer on <topic>"), since it would end or steer the run for someone else. A
+// component checks the writers of its step input itself (the plant: sender() against the
+// controllers its grants name).
 // A node started for one session (options.session != 0) ignores the control samples of the
 // others; a hot-plugged node (options.join_run >= 0) serves that one run of its session and stops
 // serving once the run ended (run_ended) or refused its configuration (refused).
@@ -120,6 +125,10 @@ struct RunRecord {
   int output_readers = 2;
   int input_writers = 1;
   std::int64_t foreign_before = 0;  // the node's foreign count when the run was configured
+  /// The participant that configured the run (its orchestrator): the run's further inputs
+  /// (run_input) and its RUN_END come from it, and a sample of them from any other writer fails
+  /// the run.
+  ParticipantId orchestrator;
 };
 
 /// Where a node stands in serving (what `indisim node` waits on).
@@ -179,8 +188,9 @@ class ComponentNode final : public Node {
     component_ = std::make_unique<Component>(*this);
     input_ = std::make_unique<Reader<Input>>(
         participant_, participant_.topic<InputTopic>(), "step", dispatcher_,
-        [this](const Input& sample) {
+        [this](const Input& sample, const ParticipantId& writer) {
           std::lock_guard lock(mutex_);
+          sender_ = writer;
           for (const auto& entry : sample.entries()) {
             const RunKey key{sample.session(), entry.run()};
             if (Run* run = served(key))
@@ -200,7 +210,10 @@ class ComponentNode final : public Node {
     }
     control_reader_ = std::make_unique<Reader<RunControl>>(
         participant_, participant_.topic<RunControlPubSubType>(), "control", dispatcher_,
-        [this](const RunControl& control) { on_control(control); }, std::move(after_control));
+        [this](const RunControl& control, const ParticipantId& writer) {
+          on_control(control, writer);
+        },
+        std::move(after_control));
     status_.start_ticking([this] { check_readiness(); });
   }
   /// Stops taking samples before anything they deliver into goes.
@@ -227,25 +240,35 @@ class ComponentNode final : public Node {
   void require_matched(std::function<int()> matched, int required) {
     endpoints_.push_back({std::move(matched), required});
   }
-  /// A further input keyed by run (StepGrant: the topic of `Topic`) on the "step" profile:
-  /// `on_sample(key, run, sample)` for each sample of a run this node serves, then
-  /// `on_drained()`, both with the node's lock held.
+  /// A further input keyed by run (StepGrant: the topic of `Topic`) on the "step" profile, written
+  /// by the run's orchestrator: `on_sample(key, run, sample)` for each sample of a run this node
+  /// serves, then `on_drained()`, both with the node's lock held. A sample of a served run from
+  /// another participant fails the run ("unexpected writer on <topic>").
   template <class Topic, class OnSample, class OnDrained>
   std::unique_ptr<Reader<typename Topic::type>> run_input(OnSample on_sample,
                                                           OnDrained on_drained) {
     using Sample = typename Topic::type;
     return std::make_unique<Reader<Sample>>(
         participant_, participant_.topic<Topic>(), "step", dispatcher_,
-        [this, on_sample](const Sample& sample) {
+        [this, on_sample, topic = topic_name_of(Topic().getName())](const Sample& sample,
+                                                                    const ParticipantId& writer) {
           std::lock_guard lock(mutex_);
           const RunKey key = key_of(sample);
-          if (Run* run = served(key)) guarded(key, *run, [&] { on_sample(key, *run, sample); });
+          Run* run = served(key);
+          if (run == nullptr) return;
+          if (writer != run->orchestrator) {
+            fail_unexpected_writer(key, *run, topic, writer);
+            return;
+          }
+          guarded(key, *run, [&] { on_sample(key, *run, sample); });
         },
         [this, on_drained] {
           std::lock_guard lock(mutex_);
           guarded_all(on_drained);
         });
   }
+  /// The participant that wrote the input sample being handled (valid in step()).
+  const ParticipantId& sender() const { return sender_; }
   /// Every run this node serves, by (session, run): a session's runs are one range.
   Runs& runs() { return runs_; }
   const NodeOptions& options() const { return options_; }
@@ -279,6 +302,13 @@ class ComponentNode final : public Node {
   }
 
  private:
+  void fail_unexpected_writer(const RunKey& key, Run& run, const std::string& topic,
+                              const ParticipantId& writer) {
+    fail(key, run, run.last_step, 0,
+         "unexpected writer on " + topic + ": participant " + format_participant_id(writer) +
+             " is not the run's orchestrator " + format_participant_id(run.orchestrator));
+  }
+
   /// Test only: the sleep before each output (NodeOptions::test_step_sleep_us).
   void sleep_for_test() const {
     if (options_.test_step_sleep_us > 0) {
@@ -352,7 +382,7 @@ class ComponentNode final : public Node {
 
   void set_state(NodeState state) { state_.store(state, std::memory_order_release); }
 
-  void on_control(const RunControl& control) {
+  void on_control(const RunControl& control, const ParticipantId& writer) {
     const RunKey key = key_of(control);
     if (options_.session != 0 && key.session != options_.session) return;
     if (control.command() == RUN_SHUTDOWN) {
@@ -363,17 +393,18 @@ class ComponentNode final : public Node {
     if (joined() && !joined_to(key)) return;
     std::unique_lock lock(mutex_);
     if (control.command() == RUN_END) {
-      end(key);
+      end(key, writer);
       return;
     }
     if (runs_.count(key) || ended_.contains(key)) return;
-    configure(key, control);
+    configure(key, control, writer);
     lock.unlock();
     check_readiness();
   }
 
-  void configure(const RunKey& key, const RunControl& control) {
+  void configure(const RunKey& key, const RunControl& control, const ParticipantId& writer) {
     auto run = std::make_unique<Run>();
+    run->orchestrator = writer;
     TransitionResult result = TransitionResult::success();
     try {
       result = component_->configure(key, facts_of(control), *run);
@@ -397,9 +428,14 @@ class ComponentNode final : public Node {
     if (joined()) set_state(NodeState::serving);
   }
 
-  void end(const RunKey& key) {
+  void end(const RunKey& key, const ParticipantId& writer) {
     auto found = runs_.find(key);
     if (found == runs_.end()) return;
+    if (writer != found->second->orchestrator) {
+      if (!found->second->stopped)
+        fail_unexpected_writer(key, *found->second, "run_control", writer);
+      return;
+    }
     status_.update(key, COMPONENT_DONE, found->second->last_step, 0, counters_of(*found->second));
     runs_.erase(found);
     ended_.add(key);
@@ -433,6 +469,7 @@ class ComponentNode final : public Node {
   Runs runs_;
   EndedRuns ended_;
   std::int64_t foreign_ = 0;  // foreign step samples since the node started
+  ParticipantId sender_;      // the writer of the input sample being handled
   std::string refusal_;
   std::atomic<NodeState> state_;
   std::vector<Endpoint> endpoints_;

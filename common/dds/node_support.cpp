@@ -107,7 +107,7 @@ void StatusReporter::heartbeat_loop() {
   int ticks = 0;
   while (!stopping_) {
     std::this_thread::sleep_for(50ms);
-    if (++ticks % 5 != 0) continue;
+    if (++ticks % (kHeartbeatPeriod / 50ms) != 0) continue;
     std::lock_guard lock(mutex_);
     for (auto& [key, status] : statuses_) {
       try {

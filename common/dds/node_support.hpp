@@ -63,6 +63,9 @@ struct LockstepCounters {
   std::int64_t foreign = 0;
 };
 
+/// How often a component's status is published while nothing changes.
+inline constexpr std::chrono::milliseconds kHeartbeatPeriod{250};
+
 /// Publishes the component's status per run, immediately on change and as a heartbeat every 250 ms
 /// until the run's final state (DONE or FAILED), which is published once.
 /// The heartbeat has a thread of its own that takes no lock but the reporter's: a component busy

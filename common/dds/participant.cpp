@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -136,6 +137,28 @@ Discovery discovery_from_environment() {
   return discovery;
 }
 
+double lease_for_heartbeat_timeout(double heartbeat_s) {
+  return heartbeat_s + 1.0;
+}
+
+void set_lease_for(double heartbeat_s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", lease_for_heartbeat_timeout(heartbeat_s));
+  setenv(kLeaseVariable, text, 1);
+}
+
+std::optional<double> lease_from_environment() {
+  const char* text = std::getenv(kLeaseVariable);
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  char* end = nullptr;
+  const double lease = std::strtod(text, &end);
+  if (*end != '\0' || !std::isfinite(lease) || lease <= 0) {
+    throw std::invalid_argument(std::string(kLeaseVariable) + ": '" + text +
+                                "' is not a positive number of seconds");
+  }
+  return lease;
+}
+
 void load_qos_profiles() {
   static std::once_flag once;
   static std::string error;
@@ -192,6 +215,10 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     // them, so secure participants keep the reliable "step" profile.
     local_only_ = false;
   }
+  if (const auto lease = lease_from_environment()) {
+    qos.wire_protocol().builtin.discovery_config.leaseDuration =
+        eprosima::fastrtps::Duration_t(*lease);
+  }
   participant_ = factory->create_participant(static_cast<DomainId_t>(options.domain), qos);
   if (participant_ == nullptr && security) {
     throw SecurityError(security->certificate.parent_path(),
@@ -213,6 +240,20 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     throw std::runtime_error("cannot create the DDS publisher or subscriber");
   }
   if (security) verify_participant_security(*participant_, *publisher_, *security);
+}
+
+std::string format_participant_id(const ParticipantId& id) {
+  std::string out;
+  char byte[4];
+  for (std::size_t i = 0; i < ParticipantId::size; ++i) {
+    std::snprintf(byte, sizeof byte, i == 0 ? "%02x" : ".%02x", static_cast<unsigned>(id.value[i]));
+    out += byte;
+  }
+  return out;
+}
+
+ParticipantId Participant::id() const {
+  return participant_->guid().guidPrefix;
 }
 
 Participant::~Participant() {

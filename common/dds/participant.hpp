@@ -24,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -51,6 +52,25 @@ inline constexpr char kDiscoveryServerVariable[] = "INDISIM_DISCOVERY_SERVER";
 /// DDS numbers the participants of a host and domain from 0; a worker with L lanes has 3 L + 1).
 inline constexpr int kPeerParticipantIds = 32;
 
+/// Seconds: the lease this process's participants announce, how long a peer keeps one it no longer
+/// hears before it drops its matches. Unset: the lease of config/qos.xml (3.5 s). `indisim run`,
+/// `indisim node orchestrator` and `indisim batch` set it for themselves and their children
+/// (set_lease_for) before they create a participant or start a child.
+inline constexpr char kLeaseVariable[] = "INDISIM_DDS_LEASE_S";
+/// The lease for a heartbeat timeout of `heartbeat_s`: 1 s longer. A peer drops a participant it
+/// has not heard for a lease, counted from its last announcement (every 0.5 s, so at least
+/// lease - 0.5 s after a cut); the watchdog names the components silent for heartbeat_s, polled
+/// every few ms. So a cut shorter than the heartbeat timeout drops no match (reliable delivery
+/// repairs what it lost), and a longer one is reported by the watchdog, for every component it
+/// cut, before any match is dropped.
+double lease_for_heartbeat_timeout(double heartbeat_s);
+/// Sets kLeaseVariable to lease_for_heartbeat_timeout(heartbeat_s) for this process and the
+/// children it starts from now on.
+void set_lease_for(double heartbeat_s);
+/// The lease kLeaseVariable gives (nullopt: unset); throws std::invalid_argument naming the
+/// variable when it is not a positive number of seconds.
+std::optional<double> lease_from_environment();
+
 struct Discovery {
   std::vector<std::string> peers;  // IPv4 addresses; empty: no initial peers
   std::string server_address;      // IPv4 address of the discovery server; empty: none
@@ -64,6 +84,14 @@ std::pair<std::string, std::uint16_t> parse_discovery_server(const std::string& 
 /// The discovery of this process from kPeersVariable and kDiscoveryServerVariable (at most one of
 /// them); throws std::invalid_argument naming the variable when a value is bad.
 Discovery discovery_from_environment();
+
+/// Which participant wrote a sample: the GUID prefix of its writer (the first 12 of the GUID's 16
+/// bytes), which every endpoint of one participant shares. A node tells its own peers from other
+/// writers of the same topic by it (docs/reliability.md, "Forged or stray samples").
+using ParticipantId = eprosima::fastrtps::rtps::GuidPrefix_t;
+
+/// "01.0f.4a.2b...": a participant id for messages.
+std::string format_participant_id(const ParticipantId& id);
 
 struct ParticipantOptions {
   int domain = 0;
@@ -93,6 +121,8 @@ class Participant {
       eprosima::fastdds::dds::Topic* topic, const std::string& profile,
       eprosima::fastdds::dds::DataReaderListener* listener);
   void delete_reader(eprosima::fastdds::dds::DataReader* reader);
+  /// The id every sample this participant writes carries.
+  ParticipantId id() const;
 
  private:
   eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& type_name,
@@ -223,15 +253,17 @@ class BatchWriter {
 
 /// A typed reader whose samples are handed to `on_sample` through the dispatcher, and then, once
 /// every sample available was taken, `on_drained` (e.g. to flush a BatchWriter).
+/// `on_sample` takes the sample, or the sample and the ParticipantId of its writer.
 template <class Sample>
 class Reader final : public eprosima::fastdds::dds::DataReaderListener, public DispatchTarget {
  public:
-  using Callback = std::function<void(const Sample&)>;
+  using Callback = std::function<void(const Sample&, const ParticipantId&)>;
+  template <class OnSample>
   Reader(Participant& participant, eprosima::fastdds::dds::Topic* topic, const std::string& profile,
-         Dispatcher& dispatcher, Callback on_sample, std::function<void()> on_drained = {})
+         Dispatcher& dispatcher, OnSample on_sample, std::function<void()> on_drained = {})
       : participant_(participant),
         dispatcher_(dispatcher),
-        on_sample_(std::move(on_sample)),
+        on_sample_(with_writer(std::move(on_sample))),
         on_drained_(std::move(on_drained)) {
     reader_ = participant.create_reader(topic, profile, this);
   }
@@ -247,7 +279,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   void process() override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) on_sample_(sample_);
+      if (info.valid_data) on_sample_(sample_, info.sample_identity.writer_guid().guidPrefix);
     }
     if (on_drained_) on_drained_();
   }
@@ -257,6 +289,17 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   int matched_writers() const { return matched_.load(std::memory_order_relaxed); }
 
  private:
+  template <class OnSample>
+  static Callback with_writer(OnSample on_sample) {
+    if constexpr (std::is_invocable_v<OnSample&, const Sample&, const ParticipantId&>) {
+      return on_sample;
+    } else {
+      return [on_sample = std::move(on_sample)](const Sample& sample, const ParticipantId&) {
+        on_sample(sample);
+      };
+    }
+  }
+
   Participant& participant_;
   Dispatcher& dispatcher_;
   Callback on_sample_;

@@ -1,5 +1,7 @@
 #include "common/dds/run_messages.hpp"
 
+#include <algorithm>
+
 namespace indisim::dds {
 namespace {
 
@@ -79,6 +81,27 @@ indisim::RunFacts facts_of(const RunControl& control) {
   facts.standby_controllers = sample.standby_controllers();
   for (const auto& block : sample.blocks()) facts.blocks.push_back({block.path(), block.yaml()});
   return facts;
+}
+
+std::vector<::ControllerWriter> to_samples(const ControllerWriters& writers) {
+  std::vector<::ControllerWriter> samples;
+  for (const auto& [name, participant] : writers) {
+    ::ControllerWriter& sample = samples.emplace_back();
+    sample.controller(name);
+    std::copy(std::begin(participant.value), std::end(participant.value),
+              sample.participant().begin());
+  }
+  return samples;
+}
+
+ControllerWriters controller_writers_of(const std::vector<::ControllerWriter>& writers) {
+  ControllerWriters out;
+  for (const auto& sample : writers) {
+    ParticipantId participant;
+    std::copy(sample.participant().begin(), sample.participant().end(), participant.value);
+    out[sample.controller()] = participant;
+  }
+  return out;
 }
 
 }  // namespace indisim::dds

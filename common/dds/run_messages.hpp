@@ -1,6 +1,10 @@
 // Translation between the plain run types of common/ and the IDL samples that carry them: the run
-// facts in RunControl (RUN_CONFIGURE) and the controller schedule in RunFacts and StepGrant.
+// facts in RunControl (RUN_CONFIGURE), the controller schedule in RunFacts and StepGrant, and the
+// participants of the run's controllers in StepGrant.
 #pragma once
+
+#include <map>
+#include <string>
 
 #include "common/dds/node_support.hpp"
 #include "common/run_facts.hpp"
@@ -18,5 +22,11 @@ indisim::RunFacts facts_of(const RunControl& control);
 /// The schedule as the IDL sequence of StepGrant and RunFacts.
 std::vector<::ScheduledSwap> to_samples(const SwapSchedule& schedule);
 SwapSchedule schedule_of(const std::vector<::ScheduledSwap>& swaps);
+
+/// The participant each controller of a run writes its commands from, by controller name
+/// ("controller" or NAME).
+using ControllerWriters = std::map<std::string, ParticipantId>;
+std::vector<::ControllerWriter> to_samples(const ControllerWriters& writers);
+ControllerWriters controller_writers_of(const std::vector<::ControllerWriter>& writers);
 
 }  // namespace indisim::dds

@@ -3,6 +3,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -312,6 +313,12 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   }
 
   orchestrator::clean_stale_shared_memory_at_start();
+  // The lanes' participants serve every run of the shard: their lease fits the longest heartbeat
+  // timeout among them (workers started by hand take theirs from their own environment).
+  double heartbeat_s = 0;
+  for (const auto& [index, scenario] : scenarios)
+    heartbeat_s = std::max(heartbeat_s, scenario->timeouts.heartbeat_s);
+  if (!scenarios.empty()) dds::set_lease_for(heartbeat_s);
   std::unique_ptr<WorkerPool> pool;
   std::vector<WorkerPool::Worker> workers;
   if (const auto missing = find_workers(request, pool, workers, interrupt_signal);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/output_file.hpp"
 #include "orchestrator/analysis/delay_margin.hpp"
 #include "orchestrator/analysis/sampled_loop.hpp"
 #include "orchestrator/analysis/stability_map.hpp"
@@ -141,14 +141,13 @@ AxisGrid parse_axis(const std::string& text) {
   return grid;
 }
 
+// The table is complete or absent (common/output_file.hpp): a failed write (a full disk) throws
+// "cannot write <path>: <reason>", exit 1, never an empty or cut-off CSV behind a successful exit.
 template <typename WriteTable>
 void write_csv(const std::string& path, WriteTable write) {
-  std::ofstream out(path);
-  if (out) write(out);
-  if (!out) {
-    std::cerr << "indisim analyze: cannot write " << path << "\n";
-    throw CLI::RuntimeError(1);
-  }
+  std::ostringstream out;
+  write(out);
+  write_file_atomically(path, out.str());
 }
 
 struct PlotOptions {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "common/component_names.hpp"
 #include "common/dds/run_messages.hpp"
@@ -50,6 +51,9 @@ struct OrchestratorNode::ActiveRun {
   Phase phase = Phase::configuring;
   SwapSchedule schedule;
   std::map<std::string, StandbySeen> standbys;  // by component name: shadowing or joining
+  /// By component name, the participant its first status came from: its statuses and its frames
+  /// must come from that participant (docs/reliability.md, "Forged or stray samples").
+  std::map<std::string, dds::ParticipantId> writers;
   RowAssembler rows;
   RunWatchdog watchdog;
   std::int64_t granted = 0;
@@ -75,16 +79,24 @@ OrchestratorNode::OrchestratorNode(dds::Participant& participant, dds::Dispatche
       decision_writer_(participant, participant.topic<SwapDecisionPubSubType>(), "control") {
   truth_reader_ = std::make_unique<dds::Reader<TruthFrames>>(
       participant, participant.topic<TruthFramesPubSubType>(), "step", dispatcher,
-      [this](const TruthFrames& frames) { on_truths(frames); });
+      [this](const TruthFrames& frames, const dds::ParticipantId& writer) {
+        on_truths(frames, writer);
+      });
   measurement_reader_ = std::make_unique<dds::Reader<MeasurementFrames>>(
       participant, participant.topic<MeasurementFramesPubSubType>(), "step", dispatcher,
-      [this](const MeasurementFrames& frames) { on_measurements(frames); });
+      [this](const MeasurementFrames& frames, const dds::ParticipantId& writer) {
+        on_measurements(frames, writer);
+      });
   command_reader_ = std::make_unique<dds::Reader<ActuatorCommands>>(
       participant, participant.topic<ActuatorCommandsPubSubType>(), "step", dispatcher,
-      [this](const ActuatorCommands& commands) { on_commands(commands); });
+      [this](const ActuatorCommands& commands, const dds::ParticipantId& writer) {
+        on_commands(commands, writer);
+      });
   status_reader_ = std::make_unique<dds::Reader<ComponentStatus>>(
       participant, participant.topic<ComponentStatusPubSubType>(), "status", dispatcher,
-      [this](const ComponentStatus& status) { on_status(status); });
+      [this](const ComponentStatus& status, const dds::ParticipantId& writer) {
+        on_status(status, writer);
+      });
   swap_reader_ = std::make_unique<dds::Reader<SwapRequest>>(
       participant, participant.topic<SwapRequestPubSubType>(), "control", dispatcher,
       [this](const SwapRequest& request) { on_swap_request(request); });
@@ -135,6 +147,11 @@ void OrchestratorNode::grant(ActiveRun& run) {
   sample.step(limit);
   sample.t_sample_ns((limit - 1) * facts.period);
   sample.schedule(dds::to_samples(run.schedule));
+  dds::ControllerWriters controllers;
+  for (const auto& [component, writer] : run.writers) {
+    if (const auto name = controller_of_component(component)) controllers[*name] = writer;
+  }
+  sample.controllers(dds::to_samples(controllers));
   run.granted = limit;
   grant_writer_.write(sample);
 }
@@ -150,11 +167,12 @@ OrchestratorNode::ActiveRun* OrchestratorNode::running(std::uint32_t session, st
 }
 
 template <class Frames, class Add>
-void OrchestratorNode::take(const Frames& frames, Add add) {
+void OrchestratorNode::take(const Frames& frames, const Origin& origin, Add add) {
   std::lock_guard lock(mutex_);
   for (const auto& entry : frames.entries()) {
     ActiveRun* run = running(frames.session(), entry.run());
     if (run == nullptr) continue;
+    if (!from_component(*run, origin, frames, entry)) continue;
     try {
       const std::optional<bool> fitted = add(*run, entry);
       if (!fitted) continue;
@@ -169,25 +187,50 @@ void OrchestratorNode::take(const Frames& frames, Add add) {
   }
 }
 
-void OrchestratorNode::on_truths(const TruthFrames& frames) {
-  take(frames, [](ActiveRun& run, const TruthFrame& frame) -> std::optional<bool> {
-    return run.rows.add_truth(frame);
-  });
+template <class Frames, class Entry>
+bool OrchestratorNode::from_component(ActiveRun& run, const Origin& origin, const Frames& frames,
+                                      const Entry& entry) {
+  const auto bound = run.writers.find(origin.component);
+  if (bound != run.writers.end() && bound->second == origin.writer) return true;
+  // A frame from a participant that is not the component's: forged or stray. Passed over only
+  // when it could not reach the trace anyway: a command under a name no status of the run has
+  // used, for a step another controller is in charge of (the first grant follows the READY of
+  // every component of the run, so the participant of each is known by then).
+  if constexpr (std::is_same_v<Frames, ActuatorCommands>) {
+    if (bound == run.writers.end() && frames.controller() != run.schedule.active_at(entry.step())) {
+      return false;
+    }
+  }
+  finish(run, RunStatus::failed,
+         std::string("unexpected writer on ") + origin.topic + ": participant " +
+             dds::format_participant_id(origin.writer) + " is not the run's " + origin.component);
+  return false;
 }
 
-void OrchestratorNode::on_measurements(const MeasurementFrames& frames) {
-  take(frames, [](ActiveRun& run, const MeasurementFrame& frame) -> std::optional<bool> {
-    return run.rows.add_measurement(frame);
-  });
+void OrchestratorNode::on_truths(const TruthFrames& frames, const dds::ParticipantId& writer) {
+  take(frames, {writer, std::string(kPlantComponent), "truth_frames"},
+       [](ActiveRun& run, const TruthFrame& frame) -> std::optional<bool> {
+         return run.rows.add_truth(frame);
+       });
 }
 
-void OrchestratorNode::on_commands(const ActuatorCommands& commands) {
-  take(commands, [&](ActiveRun& run, const ActuatorCommand& command) -> std::optional<bool> {
-    // The schedule of a step the command exists for is final: swaps are accepted only for steps
-    // not granted yet.
-    return run.rows.add_command(commands.controller(), run.schedule.active_at(command.step()),
-                                command);
-  });
+void OrchestratorNode::on_measurements(const MeasurementFrames& frames,
+                                       const dds::ParticipantId& writer) {
+  take(frames, {writer, std::string(kSensorsComponent), "measurement_frames"},
+       [](ActiveRun& run, const MeasurementFrame& frame) -> std::optional<bool> {
+         return run.rows.add_measurement(frame);
+       });
+}
+
+void OrchestratorNode::on_commands(const ActuatorCommands& commands,
+                                   const dds::ParticipantId& writer) {
+  take(commands, {writer, controller_component(commands.controller()), "actuator_commands"},
+       [&](ActiveRun& run, const ActuatorCommand& command) -> std::optional<bool> {
+         // The schedule of a step the command exists for is final: swaps are accepted only for
+         // steps not granted yet.
+         return run.rows.add_command(commands.controller(), run.schedule.active_at(command.step()),
+                                     command);
+       });
 }
 
 void OrchestratorNode::complete_rows(ActiveRun& run) {
@@ -212,11 +255,22 @@ void OrchestratorNode::complete_rows(ActiveRun& run) {
   }
 }
 
-void OrchestratorNode::on_status(const ComponentStatus& status) {
+void OrchestratorNode::on_status(const ComponentStatus& status, const dds::ParticipantId& writer) {
   std::lock_guard lock(mutex_);
   auto found = runs_.find(dds::key_of(status));
   if (found == runs_.end()) return;
   ActiveRun& run = *found->second;
+  // A component is the participant its first status of the run came from (each sends CONFIGURING
+  // as soon as RUN_CONFIGURE reaches it). A status under its name from another participant is not
+  // believed: neither its state nor its text counts, and the run fails saying whose it was.
+  const auto [bound, first] = run.writers.try_emplace(status.component_name(), writer);
+  if (!first && bound->second != writer) {
+    finish(run, RunStatus::failed,
+           "unexpected writer on component_status: participant " +
+               dds::format_participant_id(writer) + " is not the run's " + status.component_name() +
+               " (" + dds::format_participant_id(bound->second) + ")");
+    return;
+  }
   if (!run.watchdog.heard(status, Clock::now())) {
     on_standby_status(run, status);
     return;

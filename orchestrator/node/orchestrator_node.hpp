@@ -21,6 +21,10 @@
 //          controllers that join mid-run) shadow from their first step; one that is not ready
 //          when the run starts is left out and the summary says so. The active controller dying
 //          fails the run (no automatic handover).
+// Writers: each component of a run is the participant its first status came from; a status, frame
+//          or command under its name from another participant fails the run ("unexpected writer
+//          on <topic>"), and every grant names the participant of each controller, so that the
+//          plant does the same for commands.
 // Lockstep counters of the orchestrator itself (summary.json "lockstep"): frames_in = rows
 //          written; out_of_order = frames of a run that did not fit a row; foreign = frame
 //          entries of another session, or of a run it never ran, that reached it while the run
@@ -85,15 +89,28 @@ class OrchestratorNode {
   struct ActiveRun;
   /// The run a frame entry of `session` is for, when it is running here; counts what is foreign.
   ActiveRun* running(std::uint32_t session, std::uint32_t run);
-  /// Hands every entry of `frames` of a run running here to `add(run, entry)`: true when it went
-  /// into a row, false when it did not fit (out of order), nullopt when it is not the run's to take
-  /// (a standby's command); then writes the rows it completed.
+  /// Who wrote a frame sample, and whose it should be: the component and its topic.
+  struct Origin {
+    dds::ParticipantId writer;
+    std::string component;  // "plant", "sensors", "controller:<name>"
+    const char* topic;
+  };
+  /// Hands every entry of `frames` of a run running here from its component's participant to
+  /// `add(run, entry)`: true when it went into a row, false when it did not fit (out of order),
+  /// nullopt when it is not the run's to take (a standby's command); then writes the rows it
+  /// completed.
   template <class Frames, class Add>
-  void take(const Frames& frames, Add add);
-  void on_truths(const TruthFrames& frames);
-  void on_measurements(const MeasurementFrames& frames);
-  void on_commands(const ActuatorCommands& commands);
-  void on_status(const ComponentStatus& status);
+  void take(const Frames& frames, const Origin& origin, Add add);
+  /// Whether `entry` of `frames` is the component's to take: true when it comes from the
+  /// component's participant; else false, and the run fails unless the entry could not reach its
+  /// trace anyway.
+  template <class Frames, class Entry>
+  bool from_component(ActiveRun& run, const Origin& origin, const Frames& frames,
+                      const Entry& entry);
+  void on_truths(const TruthFrames& frames, const dds::ParticipantId& writer);
+  void on_measurements(const MeasurementFrames& frames, const dds::ParticipantId& writer);
+  void on_commands(const ActuatorCommands& commands, const dds::ParticipantId& writer);
+  void on_status(const ComponentStatus& status, const dds::ParticipantId& writer);
   void on_standby_status(ActiveRun& run, const ComponentStatus& status);
   void on_swap_request(const SwapRequest& request);
   /// Accepts (empty) or refuses (the reason) a swap to `name` at `step`.

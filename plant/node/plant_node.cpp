@@ -23,7 +23,9 @@ struct PlantRun : dds::RunRecord {
     std::vector<double> values;
   };
   std::map<std::string, Pending> pending;
-  SwapSchedule schedule;        // the newest grant's
+  SwapSchedule schedule;  // the newest grant's
+  dds::ControllerWriters
+      controllers;              // the newest grant's: whom each controller's commands are from
   std::vector<double> command;  // the command being integrated
   std::vector<double> applied;  // command accepted at the previous step
   std::uint32_t signal_count = 0;
@@ -105,6 +107,7 @@ void PlantComponent::on_grant(PlantRun& run, const StepGrant& grant) {
   if (grant.step() < run.granted) return;
   run.granted = grant.step();
   run.schedule = dds::schedule_of(grant.schedule());
+  run.controllers = dds::controller_writers_of(grant.controllers());
 }
 
 void PlantComponent::step(const dds::RunKey& key, PlantRun& run, const ActuatorCommands& commands,
@@ -122,6 +125,18 @@ void PlantComponent::step(const dds::RunKey& key, PlantRun& run, const ActuatorC
                    ", step " + std::to_string(command.step()) + ", expected " +
                    std::to_string(expected) + ")");
   };
+  // The grants name the participant of every controller of the run the orchestrator has heard
+  // (from its status); a command from another participant is forged, whatever its step. A name
+  // the grants do not list yet (a standby left out, a controller still joining) is passed over,
+  // unless it names the controller in charge, which the grants always list.
+  const auto writer = run.controllers.find(controller);
+  if (writer == run.controllers.end() || writer->second != node_.sender()) {
+    if (writer != run.controllers.end() || controller == run.schedule.active_at(command.step())) {
+      unexpected("participant " + dds::format_participant_id(node_.sender()) +
+                 " is not a controller of the run");
+    }
+    return;
+  }
   if (command.step() != expected || command.values().size() != run.command.size()) {
     // Standbys that joined late may lag; only the active controller's stray commands break
     // lockstep.

@@ -10,12 +10,13 @@
 //          of a session advanced while handling the samples available go out in one truth_frames
 //          sample; component_status "plant".
 // Lockstep: command k is integrated only once truth frame k was published and step k+1 is
-//          granted; a command of the controller in charge for any other step is counted as out of
-//          order and ignored. The runs of a session advance together: once every run that may
-//          advance has its command, the plant integrates each and sends their frames in one sample,
-//          so the runs of a lane move around the ring as one wave (one sample per hop) instead of R
-//          samples chasing each other. Runs are independent: this changes no number, only when
-//          frames are sent.
+//          granted; a command of the controller in charge for any other step, a second one for
+//          a step, or a command from a participant the grants do not name for its controller
+//          fails the run ("unexpected writer on actuator_commands"). The runs of a session advance
+//          together: once every run that may advance has its command, the plant integrates each and
+//          sends their frames in one sample, so the runs of a lane move around the ring as one wave
+//          (one sample per hop) instead of R samples chasing each other. Runs are independent: this
+//          changes no number, only when frames are sent.
 #pragma once
 
 #include "common/dds/component_node.hpp"

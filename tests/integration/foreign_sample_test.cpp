@@ -1,14 +1,20 @@
 // The isolation check of summary.json "lockstep" (docs/reference/outputs.md): samples of another
 // invocation or of a run nobody serves that reach a component are counted as `foreign` and never
-// used. This test is such an intruder: a participant of its own in the run's partition writes one
-// frame of each step topic under another session id, and one truth frame of the run's own session
-// for a run index that does not exist.
+// used; and samples under the run's own key from a participant that is not one of the run's
+// components fail the run ("unexpected writer on <topic>"). These tests are such intruders: a
+// participant of their own in the run's partition.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <mutex>
+#include <optional>
 
 #include "common/dds/node_support.hpp"
 #include "common/dds/participant.hpp"
 #include "idl/ActuatorCommandsPubSubTypes.h"
+#include "idl/ComponentStatusPubSubTypes.h"
 #include "idl/MeasurementFramesPubSubTypes.h"
+#include "idl/StepGrantPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
 #include "indisim_process.hpp"
 
@@ -126,46 +132,166 @@ TEST(Isolation, FramesOfAnotherSessionOrRunAreCountedAsForeign) {
   EXPECT_TRUE(read_text(dir / "intruded" / "trace.csv") == read_text(dir / "alone" / "trace.csv"));
 }
 
-// A program that is not a controller of the run writes actuator_commands with the run's own
-// session, run and the controller's name, for a step the plant does not expect: the plant refuses
-// to take it and the run ends failed ("unexpected writer on actuator_commands", exit 1) instead of
-// completing with numbers the intruder changed.
-TEST(Isolation, ForgedCommandWithTheRunsKeyFailsTheRun) {
-  TempDir dir;
-  fs::create_directories(dir / "forged");
-  IndisimProcess run({"run", scenario_path("linear_siso"), "--out", (dir / "forged").string(),
-                      "--mode", "processes", "--set", "duration_s=5", "--pace", "1"},
-                     dir / "forged");
-  const std::string run_id = wait_for_run_id(dir / "forged" / "stdout.txt", 20);
-  const auto key = dds::parse_run_id(run_id);
-  ASSERT_TRUE(key.has_value()) << run_id;
-  {
-    dds::Participant intruder({0, key->session, "intruder"});
-    dds::Writer<ActuatorCommands> commands(intruder, intruder.topic<ActuatorCommandsPubSubType>(),
-                                           "step");
-    for (int i = 0; i < 1000 && commands.matched_readers() < 2; ++i)
+// An intruder: a participant of its own in the partition of run `key`, with a writer of
+// `Sample` on the step profile, once that writer has matched `readers` readers and a sample
+// written to them can no longer be lost to the match (Fast DDS #2641, #3009).
+template <class PubSubType>
+struct Intruder {
+  Intruder(const dds::RunKey& key, const std::string& profile, int readers)
+      : participant({0, key.session, "intruder"}),
+        writer(participant, participant.topic<PubSubType>(), profile) {
+    for (int i = 0; i < 1000 && writer.matched_readers() < readers; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    ASSERT_GE(commands.matched_readers(), 2);
+    matched = writer.matched_readers() >= readers;
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    ASSERT_TRUE(run.running());
-    ActuatorCommands forged;
-    forged.session(key->session);
-    forged.controller("controller");
-    ActuatorCommand& entry = forged.entries().emplace_back();
-    entry.run(key->run);
-    entry.step(5);  // long consumed: the run is paced to real time and 0.5 s in
-    entry.t_sample_ns(50'000'000);
-    entry.values({5.0});
-    commands.write(forged);
-    EXPECT_EQ(commands.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)),
+  }
+  /// Writes `sample` and waits until every reader has it.
+  void write(typename PubSubType::type& sample) {
+    writer.write(sample);
+    EXPECT_EQ(writer.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)),
               ReturnCode_t::RETCODE_OK);
   }
-  EXPECT_EQ(run.wait(60), 1) << run.standard_output() << run.standard_error();
-  const std::string summary = read_text(dir / "forged" / "summary.json");
+  dds::Participant participant;
+  dds::Writer<typename PubSubType::type> writer;
+  bool matched = false;
+};
+
+// `indisim run` of the linear demo in processes mode into `dir`, with `extra` options; its run key
+// once it printed it.
+struct WatchedRun {
+  WatchedRun(const fs::path& dir, std::vector<std::string> extra)
+      : process(arguments(dir, std::move(extra)), dir),
+        key(dds::parse_run_id(wait_for_run_id(dir / "stdout.txt", 20))) {}
+  static std::vector<std::string> arguments(const fs::path& dir, std::vector<std::string> extra) {
+    fs::create_directories(dir);
+    std::vector<std::string> all{
+        "run", scenario_path("linear_siso"), "--out", dir.string(), "--mode", "processes"};
+    all.insert(all.end(), extra.begin(), extra.end());
+    return all;
+  }
+  IndisimProcess process;
+  std::optional<dds::RunKey> key;
+};
+
+ActuatorCommands forged_command(const dds::RunKey& key, std::int64_t step) {
+  ActuatorCommands forged;
+  forged.session(key.session);
+  forged.controller("controller");
+  ActuatorCommand& entry = forged.entries().emplace_back();
+  entry.run(key.run);
+  entry.step(step);
+  entry.t_sample_ns(step * 10'000'000);
+  entry.values({5.0});
+  return forged;
+}
+
+// The run failed because of a writer that is not one of its components, on `topic`.
+void expect_failed_by_unexpected_writer(WatchedRun& run, const fs::path& dir,
+                                        const std::string& topic) {
+  EXPECT_EQ(run.process.wait(60), 1)
+      << run.process.standard_output() << run.process.standard_error();
+  const std::string summary = read_text(dir / "summary.json");
   EXPECT_EQ(json_string_field(summary, "status"), "failed") << summary;
-  EXPECT_NE(json_string_field(summary, "reason").find("unexpected writer on actuator_commands"),
+  EXPECT_NE(json_string_field(summary, "reason").find("unexpected writer on " + topic),
             std::string::npos)
       << summary;
+}
+
+// A program that is not a controller of the run writes actuator_commands with the run's own
+// session, run and the controller's name, for a step long consumed: the run ends failed
+// ("unexpected writer on actuator_commands", exit 1) instead of completing with numbers the
+// intruder changed.
+TEST(Isolation, ForgedCommandAfterTheGenuineOneFailsTheRun) {
+  TempDir dir;
+  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
+  ASSERT_TRUE(run.key.has_value());
+  Intruder<ActuatorCommandsPubSubType> intruder(*run.key, "step", 2);
+  ASSERT_TRUE(intruder.matched);
+  ASSERT_TRUE(run.process.running());
+  ActuatorCommands forged = forged_command(*run.key, 5);  // the run is 0.5 s (50 steps) in
+  intruder.write(forged);
+  expect_failed_by_unexpected_writer(run, dir / "forged", "actuator_commands");
+}
+
+// The forged command arrives first: the controller takes 200 ms per step (--test-slow), and the
+// intruder answers truth frame k at once with a command for step k, the one the plant waits for.
+// The plant knows the controller's participant from its grants, so it refuses the forged command
+// instead of taking it and then the genuine one as a duplicate: the run fails for the intruder's
+// writer, and no truth frame ever carries the forged value as the command applied.
+TEST(Isolation, ForgedCommandBeforeTheGenuineOneFailsTheRunAndIsNeverApplied) {
+  TempDir dir;
+  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--test-slow", "controller:200000"});
+  ASSERT_TRUE(run.key.has_value());
+  const dds::RunKey key = *run.key;
+  Intruder<ActuatorCommandsPubSubType> intruder(key, "step", 2);
+  ASSERT_TRUE(intruder.matched);
+  std::mutex mutex;
+  std::int64_t forged_step = -1;
+  bool applied = false;
+  dds::Dispatcher dispatcher(dds::Dispatcher::Mode::inline_in_listener);
+  dds::Reader<TruthFrames> truths(
+      intruder.participant, intruder.participant.topic<TruthFramesPubSubType>(), "step", dispatcher,
+      [&](const TruthFrames& sample) {
+        std::lock_guard lock(mutex);
+        for (const auto& frame : sample.entries()) {
+          if (sample.session() != key.session || frame.run() != key.run) continue;
+          if (forged_step >= 0 && frame.step() > forged_step &&
+              std::find(frame.applied_command().begin(), frame.applied_command().end(), 5.0) !=
+                  frame.applied_command().end()) {
+            applied = true;
+          }
+          if (forged_step < 0 && frame.step() >= 1) {
+            forged_step = frame.step();
+            ActuatorCommands forged = forged_command(key, forged_step);
+            intruder.writer.write(forged);
+          }
+        }
+      });
+  expect_failed_by_unexpected_writer(run, dir / "forged", "actuator_commands");
+  std::lock_guard lock(mutex);
+  EXPECT_GE(forged_step, 1) << "no truth frame reached the intruder";
+  EXPECT_FALSE(applied) << "the plant applied the forged command of step " << forged_step;
+}
+
+// A program that is not one of the run's components reports the plant FAILED under the run's key:
+// it is not believed. The run fails for the unexpected writer, and the forger's text is nowhere in
+// the reason.
+TEST(Isolation, ForgedStatusIsNotBelieved) {
+  TempDir dir;
+  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
+  ASSERT_TRUE(run.key.has_value());
+  Intruder<ComponentStatusPubSubType> intruder(*run.key, "status", 1);
+  ASSERT_TRUE(intruder.matched);
+  ASSERT_TRUE(run.process.running());
+  ComponentStatus forged;
+  forged.session(run.key->session);
+  forged.run(run.key->run);
+  forged.component_name("plant");
+  forged.state(COMPONENT_FAILED);
+  forged.step(5);
+  forged.reason("plant: forged failure");
+  intruder.write(forged);
+  expect_failed_by_unexpected_writer(run, dir / "forged", "component_status");
+  const std::string summary = read_text(dir / "forged" / "summary.json");
+  EXPECT_EQ(json_string_field(summary, "reason").find("forged failure"), std::string::npos)
+      << summary;
+}
+
+// A grant for the run from a participant that is not the run's orchestrator (it would let the
+// plant run ahead, or carry a controller of the forger's) fails the run at the plant.
+TEST(Isolation, ForgedGrantFailsTheRun) {
+  TempDir dir;
+  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
+  ASSERT_TRUE(run.key.has_value());
+  Intruder<StepGrantPubSubType> intruder(*run.key, "step", 1);
+  ASSERT_TRUE(intruder.matched);
+  ASSERT_TRUE(run.process.running());
+  StepGrant forged;
+  forged.session(run.key->session);
+  forged.run(run.key->run);
+  forged.step(500);
+  intruder.write(forged);
+  expect_failed_by_unexpected_writer(run, dir / "forged", "step_grant");
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 // or nothing left behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include "indisim_process.hpp"
 
 namespace indisim::test {
@@ -192,30 +195,138 @@ TEST(Hardening, HugeConfigurationFileIsRejected) {
   expect_refused({"run", file.string()}, {"huge.yaml", "larger than"});
 }
 
-// A component that hangs (SIGSTOP: it cannot act on a SIGTERM) is named and killed at once: the
-// run ends failed within timeouts.heartbeat_s (2.5 s) + 1 s of the stop, and the stopped process
-// is gone.
-TEST(Hardening, HungComponentIsKilledAtOnce) {
+// The trace of an undisturbed run of the linear demo (processes mode, 1 s), made once.
+const std::string& undisturbed_trace() {
+  static const std::string trace = [] {
+    TempDir dir;
+    const auto run = run_scenario(scenario_path("linear_siso"), dir / "run",
+                                  {"--mode", "processes", "--set", "duration_s=1"}, 120);
+    EXPECT_EQ(run.exit_code, 0) << run.standard_error;
+    return read_text(dir / "run" / "trace.csv");
+  }();
+  return trace;
+}
+
+// `indisim run` of the linear demo in processes mode with `extra` options, and its three
+// component processes, once the run steps: its trace (written under a temporary name until the
+// end) has rows.
+struct RunWithChildren {
+  RunWithChildren(const fs::path& dir, const std::vector<std::string>& extra)
+      : process(arguments(dir, extra), dir) {
+    for (const char* name : {"node plant", "node sensors", "node controller"}) {
+      children[name] = wait_for_child(process.pid(), name, 20);
+    }
+    const fs::path trace = dir / "trace.csv.partial";
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    std::error_code error;
+    while (!(fs::exists(trace) && fs::file_size(trace, error) > 0) && process.running() &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  static std::vector<std::string> arguments(const fs::path& dir,
+                                            const std::vector<std::string>& extra) {
+    fs::create_directories(dir);
+    std::vector<std::string> all{
+        "run", scenario_path("linear_siso"), "--out", dir.string(), "--mode", "processes"};
+    all.insert(all.end(), extra.begin(), extra.end());
+    return all;
+  }
+  bool all_started() const {
+    return std::all_of(children.begin(), children.end(),
+                       [](const auto& child) { return child.second > 0; });
+  }
+  /// Sends `signal` to the three components.
+  void signal_all(int signal) const {
+    for (const auto& [name, pid] : children) kill(pid, signal);
+  }
+  IndisimProcess process;
+  std::map<std::string, pid_t> children;  // "node plant", ...
+};
+
+class HungComponent : public ::testing::TestWithParam<const char*> {};
+
+// SIGSTOP of one component (it hangs, and cannot act on a SIGTERM): the run ends failed within
+// timeouts.heartbeat_s (2.5 s) + 1 s of the stop, inside the bound timeouts.step_s (3 s) + 1 s,
+// exit 1, naming it; no process of the run is left, nor any /dev/shm file without a live owner;
+// a SIGCONT sent to it afterwards reaches nothing, and the next run repeats an undisturbed run's
+// trace byte for byte.
+TEST_P(HungComponent, IsNamedAndKilledAndLeavesNothing) {
+  const std::string component = GetParam();
+  const std::string& reference = undisturbed_trace();
+  const auto shared_before = shared_memory_files();
   TempDir dir;
-  fs::create_directories(dir / "run");
-  IndisimProcess run({"run", scenario_path("linear_siso"), "--out", (dir / "run").string(),
-                      "--mode", "processes", "--set", "duration_s=300"},
-                     dir / "run");
-  const pid_t sensors = wait_for_child(run.pid(), "node sensors", 20);
-  ASSERT_GT(sensors, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  ASSERT_TRUE(run.running()) << run.standard_error();
+  RunWithChildren run(dir / "run", {"--set", "duration_s=300"});
+  ASSERT_TRUE(run.all_started()) << run.process.standard_error();
+  ASSERT_TRUE(run.process.running()) << run.process.standard_error();
+  const pid_t hung = run.children.at("node " + component);
   const auto stopped_at = std::chrono::steady_clock::now();
-  ASSERT_EQ(kill(sensors, SIGSTOP), 0);
-  const int exit_code = run.wait(30);
+  ASSERT_EQ(kill(hung, SIGSTOP), 0);
+  const int exit_code = run.process.wait(30);
   const double ended_after_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
-  EXPECT_EQ(exit_code, 1) << run.standard_error();
+  EXPECT_EQ(exit_code, 1) << run.process.standard_error();
   EXPECT_LE(ended_after_s, 2.5 + 1.0) << "the run ended " << ended_after_s << " s after the stop";
   const std::string summary = read_text(dir / "run" / "summary.json");
-  EXPECT_NE(json_string_field(summary, "reason").find("sensors"), std::string::npos) << summary;
-  EXPECT_FALSE(alive(sensors)) << "the hung process is left";
-  if (alive(sensors)) kill(sensors, SIGKILL);
+  const std::string reason = json_string_field(summary, "reason");
+  EXPECT_NE(reason.find(component + (component == "controller" ? ":controller" : "") +
+                        " stopped answering"),
+            std::string::npos)
+      << summary;
+  for (const auto& [name, pid] : run.children) {
+    EXPECT_FALSE(alive(pid)) << name << " is left";
+    if (alive(pid)) kill(pid, SIGKILL);
+  }
+  const auto leftovers = leftover_shared_memory(shared_before);
+  EXPECT_TRUE(leftovers.empty()) << leftovers.size() << " files left in /dev/shm, e.g. "
+                                 << *leftovers.begin();
+  kill(hung, SIGCONT);
+  TempDir next;
+  const auto after = run_scenario(scenario_path("linear_siso"), next / "run",
+                                  {"--mode", "processes", "--set", "duration_s=1"}, 120);
+  ASSERT_EQ(after.exit_code, 0) << after.standard_error;
+  EXPECT_TRUE(read_text(next / "run" / "trace.csv") == reference);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hardening, HungComponent,
+                         ::testing::Values("plant", "sensors", "controller"));
+
+// A cut of contact with every component shorter than timeouts.heartbeat_s (all three SIGSTOPped
+// for 3 s, heartbeat timeout 4 s) passes unnoticed: the participant lease outlasts the heartbeat
+// timeout, so no match is dropped, reliable delivery repairs what was held up, and the trace is
+// byte-identical to an undisturbed run's. (With a lease shorter than the cut, the matches drop and
+// the samples sent meanwhile are lost: the run stalls and one component is blamed.)
+TEST(Hardening, CutShorterThanTheHeartbeatTimeoutPassesUnnoticed) {
+  const std::string& reference = undisturbed_trace();
+  TempDir dir;
+  RunWithChildren run(dir / "run", {"--set", "duration_s=1", "--pace", "0.25", "--set",
+                                    "timeouts.heartbeat_s=4", "--set", "timeouts.step_s=8"});
+  ASSERT_TRUE(run.all_started()) << run.process.standard_error();
+  ASSERT_TRUE(run.process.running()) << run.process.standard_error();
+  run.signal_all(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  run.signal_all(SIGCONT);
+  ASSERT_EQ(run.process.wait(60), 0) << run.process.standard_error();
+  EXPECT_TRUE(read_text(dir / "run" / "trace.csv") == reference);
+}
+
+// A cut of contact with every component longer than timeouts.heartbeat_s (all three SIGSTOPped):
+// the run fails naming all three, not the first one silent, and none of them is left.
+TEST(Hardening, CutOfEveryComponentNamesThemAll) {
+  TempDir dir;
+  RunWithChildren run(dir / "run", {"--set", "duration_s=300"});
+  ASSERT_TRUE(run.all_started()) << run.process.standard_error();
+  ASSERT_TRUE(run.process.running()) << run.process.standard_error();
+  run.signal_all(SIGSTOP);
+  EXPECT_EQ(run.process.wait(30), 1) << run.process.standard_error();
+  const std::string reason = json_string_field(read_text(dir / "run" / "summary.json"), "reason");
+  EXPECT_NE(reason.find("contact lost with 3 components: controller:controller, plant, sensors"),
+            std::string::npos)
+      << reason;
+  for (const auto& [name, pid] : run.children) {
+    EXPECT_FALSE(alive(pid)) << name << " is left";
+    if (alive(pid)) kill(pid, SIGKILL);
+  }
 }
 
 // A small tmpfs of its own (needs root, as the test suite runs; skipped otherwise), unmounted and
@@ -300,6 +411,30 @@ TEST(Hardening, OutputOnAFullDiskIsExit1WithPathAndReason) {
   EXPECT_FALSE(fs::exists(disk.path() / "run" / "summary.json"));
   EXPECT_FALSE(fs::exists(disk.path() / "run" / "trace.csv"));
   expect_no_partial_outputs(disk.path() / "run");
+}
+
+// The CSV of `indisim analyze` on a full disk: exit 1 naming the file and the system's reason,
+// and no CSV, empty or cut short, left behind.
+TEST(Hardening, AnalyzeCsvOnAFullDiskIsExit1WithPathAndReason) {
+  TempDir dir;
+  SmallDisk disk(dir, "64k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
+  {
+    std::ofstream filler(disk.path() / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), block.size())) {
+    }
+  }
+  const fs::path csv = disk.path() / "curves.csv";
+  const auto run = run_indisim({"analyze", "curves", "--figure", "open-loop", "--points", "2000",
+                                "--out", csv.string(), "--no-plot"},
+                               dir.path(), 60);
+  EXPECT_EQ(run.exit_code, 1) << run.standard_error;
+  EXPECT_NE(run.standard_error.find(csv.string()), std::string::npos) << run.standard_error;
+  EXPECT_NE(run.standard_error.find("No space left on device"), std::string::npos)
+      << run.standard_error;
+  EXPECT_FALSE(fs::exists(csv));
+  EXPECT_FALSE(fs::exists(csv.string() + ".partial"));
 }
 
 // SIGKILL of the parent `indisim run` (an OOM kill, a CI timeout) ten times leaves the Fast DDS

@@ -106,6 +106,8 @@ class PlantNodeWave : public ::testing::Test {
     sample.session(session_);
     sample.run(run);
     sample.step(step);
+    // The commands come from this participant: the plant takes the controller's from it only.
+    sample.controllers(dds::to_samples(dds::ControllerWriters{{"controller", participant_.id()}}));
     grants_.write(sample);
   }
   // One command (the linear plant has one actuator) per (run, step), in one sample.
