@@ -205,6 +205,29 @@ void clean_stale_lock_files(double min_age_s) {
   }
 }
 
+// A sender re-creates a port whose listener is gone (Fast DDS opens ports with open-or-create),
+// without a lock file; such a port that no other process maps has no user left, and nothing
+// would ever remove it (a full test suite left about 40 of these files, with their semaphores).
+// Ports modified less than `min_age_s` ago are left: a listener creates its port an instant
+// before its lock file. /proc is read once, and only when there is such a port.
+void remove_orphan_ports(double min_age_s) {
+  const auto now = std::filesystem::file_time_type::clock::now();
+  std::optional<std::set<std::string>> mapped_by_others;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(kSharedMemory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!std::regex_match(name, kPort) || std::filesystem::exists(kSharedMemory / (name + "_el")))
+      continue;
+    if (min_age_s > 0) {
+      std::error_code age_error;
+      const auto modified = std::filesystem::last_write_time(entry.path(), age_error);
+      if (age_error || std::chrono::duration<double>(now - modified).count() < min_age_s) continue;
+    }
+    if (!mapped_by_others) mapped_by_others = shared_memory_mapped_by_others();
+    if (mapped_by_others->count(name) == 0) remove_fast_dds_files(name + "_el");
+  }
+}
+
 }  // namespace
 
 void clean_stale_shared_memory() {
@@ -213,6 +236,11 @@ void clean_stale_shared_memory() {
 
 void clean_stale_shared_memory_at_start() {
   clean_stale_lock_files(kStaleAge_s);
+  remove_orphan_ports(kStaleAge_s);
+}
+
+void remove_orphan_ports_at_exit() {
+  remove_orphan_ports(0);
 }
 
 void remove_own_shared_memory() {
@@ -238,18 +266,7 @@ void remove_own_shared_memory() {
         own.count({file.st_dev, file.st_ino}) > 0)
       remove_fast_dds_files(lock_name);
   }
-  // A sender re-creates a port whose listener is gone (Fast DDS opens ports with open-or-create),
-  // without a lock file; such a port that no other process maps has no user left. /proc is read
-  // once, and only when there is such a port.
-  std::optional<std::set<std::string>> mapped_by_others;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(kSharedMemory, error)) {
-    const std::string name = entry.path().filename().string();
-    if (!std::regex_match(name, kPort) || std::filesystem::exists(kSharedMemory / (name + "_el")))
-      continue;
-    if (!mapped_by_others) mapped_by_others = shared_memory_mapped_by_others();
-    if (mapped_by_others->count(name) == 0) remove_fast_dds_files(name + "_el");
-  }
+  remove_orphan_ports(0);
 }
 
 }  // namespace indisim::orchestrator

@@ -60,11 +60,17 @@ class ProcessSupervisor {
 /// does): a killed process leaves them in /dev/shm.
 void clean_stale_shared_memory();
 /// The same at the start of an invocation that creates participants, so that what a killed
-/// invocation left (its parent SIGKILLed: an OOM kill, a CI timeout) does not pile up. Only lock
-/// files older than kStaleAge_s count: a process of another invocation starting just now creates
-/// its lock file a moment before it takes the lock, and that moment must not look like death.
+/// invocation left (its parent SIGKILLed: an OOM kill, a CI timeout) does not pile up, and also
+/// the ports without a lock file that no process maps (re-created by a sender after their
+/// listener died). Only files older than kStaleAge_s count: a process of another invocation
+/// starting just now creates its lock file a moment before it takes the lock, and its port a
+/// moment before the lock file, and that moment must not look like death.
 void clean_stale_shared_memory_at_start();
 inline constexpr double kStaleAge_s = 2.0;  // s
+/// Removes the ports without a lock file that no other process maps (re-created by a sender after
+/// their listener died), for an invocation whose participants are gone: the last invocation of a
+/// sequence (a test suite) would otherwise leave those its senders re-created.
+void remove_orphan_ports_at_exit();
 /// Removes the Fast DDS shared-memory segments and ports this process owns, and the ports without
 /// a lock file that no other process maps (re-created by a sender after their listener left), for
 /// a process that leaves without deleting its DDS participant (`indisim run` after a component

@@ -249,6 +249,7 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
     components.reset();
     supervisor.stop_all(1.0);  // children exit within ~0.3 s of RUN_SHUTDOWN
     if (supervisor.any_abnormal_exit()) clean_stale_shared_memory();
+    remove_orphan_ports_at_exit();
   }
   result.run_id = run_id;
   write_outputs(result, out_dir);

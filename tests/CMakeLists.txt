@@ -23,14 +23,26 @@ function(indisim_add_test)
   if(ARG_ONE_PROCESS)
     add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties(${ARG_NAME} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
-      ${serial_property})
+      FIXTURES_REQUIRED shared_memory ${serial_property})
   else()
     gtest_discover_tests(${ARG_NAME}
       DISCOVERY_MODE PRE_TEST
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-      PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} ${serial_property})
+      PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} FIXTURES_REQUIRED shared_memory
+        ${serial_property})
   endif()
 endfunction()
+
+# The suite leaves /dev/shm as it found it: a snapshot before the first test, and after the last
+# one a check that no Fast DDS file appeared that no live process owns (scripts/check_shared_memory).
+add_test(NAME shared_memory_snapshot
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_shared_memory snapshot
+    ${CMAKE_BINARY_DIR}/shared_memory_before_tests.txt)
+set_tests_properties(shared_memory_snapshot PROPERTIES FIXTURES_SETUP shared_memory)
+add_test(NAME shared_memory_left_by_the_suite
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_shared_memory check
+    ${CMAKE_BINARY_DIR}/shared_memory_before_tests.txt)
+set_tests_properties(shared_memory_left_by_the_suite PROPERTIES FIXTURES_CLEANUP shared_memory)
 
 add_subdirectory(architecture)
 add_subdirectory(common)

@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -159,6 +160,18 @@ std::optional<double> lease_from_environment() {
   return lease;
 }
 
+std::optional<int> test_loss_from_environment() {
+  const char* text = std::getenv(kTestLossVariable);
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  char* end = nullptr;
+  const long percent = std::strtol(text, &end, 10);
+  if (*end != '\0' || percent < 1 || percent > 100) {
+    throw std::invalid_argument(std::string(kTestLossVariable) + ": '" + text +
+                                "' is not a whole percentage from 1 to 100");
+  }
+  return static_cast<int>(percent);
+}
+
 void load_qos_profiles() {
   static std::once_flag once;
   static std::string error;
@@ -214,6 +227,16 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     // samples always cross the transport, where the best-effort "step_local" profile could lose
     // them, so secure participants keep the reliable "step" profile.
     local_only_ = false;
+  }
+  if (const auto loss = test_loss_from_environment()) {
+    auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+    const auto percent = static_cast<std::uint8_t>(*loss);
+    lossy->dropDataMessagesPercentage = percent;
+    lossy->dropDataFragMessagesPercentage = percent;
+    lossy->dropHeartbeatMessagesPercentage = percent;
+    lossy->dropAckNackMessagesPercentage = percent;
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports = {lossy};
   }
   if (const auto lease = lease_from_environment()) {
     qos.wire_protocol().builtin.discovery_config.leaseDuration =

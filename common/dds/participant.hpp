@@ -71,6 +71,16 @@ void set_lease_for(double heartbeat_s);
 /// variable when it is not a positive number of seconds.
 std::optional<double> lease_from_environment();
 
+/// Test only: "P" (a whole percentage, 1 to 100) makes every participant of this process (and of
+/// the children it starts) send over Fast DDS's lossy test transport (test_UDPv4Transport), which
+/// drops P % of the DATA, DATA_FRAG, HEARTBEAT and ACKNACK messages it sends, with shared memory
+/// off: the loss tests of docs/reliability.md. Unset (as always outside those tests): the usual
+/// transports.
+inline constexpr char kTestLossVariable[] = "INDISIM_TEST_UDP_LOSS_PERCENT";
+/// The loss kTestLossVariable gives (nullopt: unset); throws std::invalid_argument naming the
+/// variable when it is not a whole number from 1 to 100.
+std::optional<int> test_loss_from_environment();
+
 struct Discovery {
   std::vector<std::string> peers;  // IPv4 addresses; empty: no initial peers
   std::string server_address;      // IPv4 address of the discovery server; empty: none
@@ -277,8 +287,13 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
     matched_.store(info.current_count, std::memory_order_relaxed);
   }
   void process() override {
+    // Data can be announced before create_reader() has returned (a reader created while its
+    // topic is busy, e.g. a controller joining a running run): those samples are taken at the
+    // next announcement.
+    eprosima::fastdds::dds::DataReader* reader = reader_.load(std::memory_order_acquire);
+    if (reader == nullptr) return;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) on_sample_(sample_, info.sample_identity.writer_guid().guidPrefix);
     }
     if (on_drained_) on_drained_();
@@ -306,7 +321,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   std::function<void()> on_drained_;
   Sample sample_;
   std::atomic<int> matched_{0};
-  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::atomic<eprosima::fastdds::dds::DataReader*> reader_{nullptr};
 };
 
 }  // namespace indisim::dds

@@ -374,6 +374,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
     // Runs still active (SIGINT, stop) get no row: --resume runs them again.
     for (auto& lane : lanes) lane->stop();
   }
+  orchestrator::remove_orphan_ports_at_exit();
   progress.finish(done, failed);
   write_results_csv(store.rows(), spec.varied_keys(), out_dir / "results.csv");
   if (const auto warning = write_report(out_dir); !warning.empty()) {

@@ -197,20 +197,34 @@ void expect_failed_by_unexpected_writer(WatchedRun& run, const fs::path& dir,
       << summary;
 }
 
+// A paced run of the linear demo (5 s) into which an intruder writes `forge(key)` on the topic of
+// `PubSubType` once its writer matched `readers` readers: the run must fail for the intruder's
+// writer on `topic`. Returns the summary.
+template <class PubSubType, class Forge>
+std::string forge_into_paced_run(const char* profile, int readers, const std::string& topic,
+                                 Forge forge) {
+  TempDir dir;
+  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
+  EXPECT_TRUE(run.key.has_value());
+  if (!run.key) return "";
+  Intruder<PubSubType> intruder(*run.key, profile, readers);
+  EXPECT_TRUE(intruder.matched);
+  EXPECT_TRUE(run.process.running());
+  auto forged = forge(*run.key);
+  intruder.write(forged);
+  expect_failed_by_unexpected_writer(run, dir / "forged", topic);
+  return read_text(dir / "forged" / "summary.json");
+}
+
 // A program that is not a controller of the run writes actuator_commands with the run's own
 // session, run and the controller's name, for a step long consumed: the run ends failed
 // ("unexpected writer on actuator_commands", exit 1) instead of completing with numbers the
 // intruder changed.
 TEST(Isolation, ForgedCommandAfterTheGenuineOneFailsTheRun) {
-  TempDir dir;
-  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
-  ASSERT_TRUE(run.key.has_value());
-  Intruder<ActuatorCommandsPubSubType> intruder(*run.key, "step", 2);
-  ASSERT_TRUE(intruder.matched);
-  ASSERT_TRUE(run.process.running());
-  ActuatorCommands forged = forged_command(*run.key, 5);  // the run is 0.5 s (50 steps) in
-  intruder.write(forged);
-  expect_failed_by_unexpected_writer(run, dir / "forged", "actuator_commands");
+  // Step 5 is long consumed: the run is paced to real time and 0.5 s (50 steps) in.
+  forge_into_paced_run<ActuatorCommandsPubSubType>(
+      "step", 2, "actuator_commands",
+      [](const dds::RunKey& key) { return forged_command(key, 5); });
 }
 
 // The forged command arrives first: the controller takes 200 ms per step (--test-slow), and the
@@ -257,22 +271,17 @@ TEST(Isolation, ForgedCommandBeforeTheGenuineOneFailsTheRunAndIsNeverApplied) {
 // it is not believed. The run fails for the unexpected writer, and the forger's text is nowhere in
 // the reason.
 TEST(Isolation, ForgedStatusIsNotBelieved) {
-  TempDir dir;
-  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
-  ASSERT_TRUE(run.key.has_value());
-  Intruder<ComponentStatusPubSubType> intruder(*run.key, "status", 1);
-  ASSERT_TRUE(intruder.matched);
-  ASSERT_TRUE(run.process.running());
-  ComponentStatus forged;
-  forged.session(run.key->session);
-  forged.run(run.key->run);
-  forged.component_name("plant");
-  forged.state(COMPONENT_FAILED);
-  forged.step(5);
-  forged.reason("plant: forged failure");
-  intruder.write(forged);
-  expect_failed_by_unexpected_writer(run, dir / "forged", "component_status");
-  const std::string summary = read_text(dir / "forged" / "summary.json");
+  const std::string summary = forge_into_paced_run<ComponentStatusPubSubType>(
+      "status", 1, "component_status", [](const dds::RunKey& key) {
+        ComponentStatus forged;
+        forged.session(key.session);
+        forged.run(key.run);
+        forged.component_name("plant");
+        forged.state(COMPONENT_FAILED);
+        forged.step(5);
+        forged.reason("plant: forged failure");
+        return forged;
+      });
   EXPECT_EQ(json_string_field(summary, "reason").find("forged failure"), std::string::npos)
       << summary;
 }
@@ -280,18 +289,13 @@ TEST(Isolation, ForgedStatusIsNotBelieved) {
 // A grant for the run from a participant that is not the run's orchestrator (it would let the
 // plant run ahead, or carry a controller of the forger's) fails the run at the plant.
 TEST(Isolation, ForgedGrantFailsTheRun) {
-  TempDir dir;
-  WatchedRun run(dir / "forged", {"--set", "duration_s=5", "--pace", "1"});
-  ASSERT_TRUE(run.key.has_value());
-  Intruder<StepGrantPubSubType> intruder(*run.key, "step", 1);
-  ASSERT_TRUE(intruder.matched);
-  ASSERT_TRUE(run.process.running());
-  StepGrant forged;
-  forged.session(run.key->session);
-  forged.run(run.key->run);
-  forged.step(500);
-  intruder.write(forged);
-  expect_failed_by_unexpected_writer(run, dir / "forged", "step_grant");
+  forge_into_paced_run<StepGrantPubSubType>("step", 1, "step_grant", [](const dds::RunKey& key) {
+    StepGrant forged;
+    forged.session(key.session);
+    forged.run(key.run);
+    forged.step(500);
+    return forged;
+  });
 }
 
 }  // namespace

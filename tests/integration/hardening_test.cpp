@@ -329,6 +329,40 @@ TEST(Hardening, CutOfEveryComponentNamesThemAll) {
   }
 }
 
+// Lost packets between the processes (UDP only, shared memory off: Fast DDS's lossy test
+// transport dropping 10 % and then 40 % of the DATA, HEARTBEAT and ACKNACK messages each process
+// sends): a run of 20 steps completes with a trace byte-identical to the loss-free run's, every
+// component took as many frames as in the loss-free run (none twice), and none had a frame out of
+// order. Reliable delivery repairs every loss, and lockstep makes the numbers independent of when
+// a frame arrives. (At 40 % a step takes about 0.3 s and discovery about 10 s: the timeouts are
+// raised so that slowness is not taken for a stall.)
+TEST(Hardening, LostPacketsChangeNoNumber) {
+  const std::vector<std::string> options{
+      "--mode", "processes",           "--set", "duration_s=0.2",
+      "--set",  "timeouts.ready_s=60", "--set", "timeouts.step_s=30"};
+  TempDir dir;
+  const auto reference = run_scenario(scenario_path("linear_siso"), dir / "lossless", options, 120);
+  ASSERT_EQ(reference.exit_code, 0) << reference.standard_error;
+  const auto reference_counters = lockstep_counters(read_text(dir / "lossless" / "summary.json"));
+  for (const char* loss : {"10", "40"}) {
+    const fs::path out = dir / (std::string("loss") + loss);
+    setenv("INDISIM_TEST_UDP_LOSS_PERCENT", loss, 1);
+    const auto run = run_scenario(scenario_path("linear_siso"), out, options, 180);
+    unsetenv("INDISIM_TEST_UDP_LOSS_PERCENT");
+    ASSERT_EQ(run.exit_code, 0) << loss << " %: " << run.standard_error;
+    EXPECT_TRUE(read_text(out / "trace.csv") == read_text(dir / "lossless" / "trace.csv"))
+        << loss << " %";
+    const auto counters = lockstep_counters(read_text(out / "summary.json"));
+    ASSERT_EQ(counters.size(), 4u) << loss << " %";
+    for (const auto& [component, counter] : counters) {
+      EXPECT_EQ(counter.out_of_order, 0) << loss << " %: " << component;
+      EXPECT_EQ(counter.foreign, 0) << loss << " %: " << component;
+      EXPECT_EQ(counter.frames_in, reference_counters.at(component).frames_in)
+          << loss << " %: " << component;
+    }
+  }
+}
+
 // A small tmpfs of its own (needs root, as the test suite runs; skipped otherwise), unmounted and
 // removed with the directory.
 class SmallDisk {

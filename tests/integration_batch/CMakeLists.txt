@@ -16,3 +16,12 @@ indisim_add_test(NAME batch_shard_test LABEL integration SERIAL ONE_PROCESS TIME
 indisim_add_test(NAME batch_slurm_test LABEL integration SERIAL TIMEOUT 600
   SOURCES slurm_test.cpp
   LIBS indisim_batch_core)
+# Ten runs of scripts/kill_restart_loop (a component SIGKILLed mid-run each time, through one
+# long-lived worker): no Fast DDS file left without an owner, no growth of the worker's
+# descriptors or resident memory, and the run after the loop equals the one before.
+add_test(NAME KillRestartLoop.TenKillsLeaveNoGrowthAndNoChange
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/kill_restart_loop 10
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(KillRestartLoop.TenKillsLeaveNoGrowthAndNoChange PROPERTIES
+  LABELS integration RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED shared_memory
+  ENVIRONMENT INDISIM=${CMAKE_BINARY_DIR}/bin/indisim)
