@@ -20,6 +20,8 @@
               Fast DDS then delivers each sample synchronously inside write(), so nothing can be lost,
               and BEST_EFFORT skips the reliable writer/reader proxies, whose bookkeeping costs about ten
               system calls per sample on these machines. Never used between processes.
+     observe: a reader that only watches the step traffic (indisim echo): BEST_EFFORT, so the writers
+              neither wait for its acknowledgements nor repair what it misses; it never slows a run.
      control: run control and summaries: RELIABLE, TRANSIENT_LOCAL (late joiners get the run), KEEP_LAST 8.
      status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters).
      Control, status and grants are keyed by (session, run), the frames by session: resource limits are
@@ -86,6 +88,20 @@
       </qos>
     </data_writer>
     <data_reader profile_name="step_local">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples><max_instances>0</max_instances>
+          <max_samples_per_instance>0</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <data_reader profile_name="observe">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>

@@ -28,6 +28,7 @@ target_compile_definitions(indisim_analyze_command PRIVATE INDISIM_SOURCE_DIR="$
 add_executable(indisim
   cli/batch_cluster_command.cpp
   cli/batch_command.cpp
+  cli/echo_command.cpp
   cli/keys_command.cpp
   cli/main.cpp
   cli/node_command.cpp

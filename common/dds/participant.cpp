@@ -210,6 +210,7 @@ std::string topic_name_of(const std::string& type_name) {
 Participant::Participant(const ParticipantOptions& options, const std::string& partition)
     : local_only_(options.local_only) {
   load_qos_profiles();
+  register_type_objects();
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile("indisim_participant", qos) !=
@@ -285,9 +286,14 @@ Participant::~Participant() {
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-Topic* Participant::find_or_create_topic(const std::string& type_name, TypeSupport type) {
+Topic* Participant::topic(TypeSupport type) {
+  const std::string type_name = type.get_type_name();
   const std::string name = topic_name_of(type_name);
   if (auto found = topics_.find(name); found != topics_.end()) return found->second;
+  // Discovery announces the type object (PID_TYPE_OBJECT, which other vendors ignore) but not the
+  // XTypes 1.3 type information: Eclipse Cyclone DDS 0.10 finds Fast DDS 2.9's encoding of it
+  // invalid and drops the whole endpoint, so nothing would match (docs/PROTOCOL.md).
+  type->auto_fill_type_information(false);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register DDS type " + type_name);
   }

@@ -39,6 +39,10 @@ namespace indisim::dds {
 /// config/qos.xml compiled into the binary. Throws when the XML does not load.
 void load_qos_profiles();
 
+/// Registers the type object of every IDL type with Fast DDS (idl/CMakeLists.txt); once per
+/// process, before the first topic. Every participant does it.
+void register_type_objects();
+
 /// Snake_case topic name of an IDL type name.
 std::string topic_name_of(const std::string& type_name);
 
@@ -124,6 +128,9 @@ class Participant {
   /// The topic for IDL type `PubSubType` (registered on first use).
   template <class PubSubType>
   eprosima::fastdds::dds::Topic* topic();
+  /// The topic of `type`, named after its type name (registered on first use): also for types
+  /// built at run time (a DynamicPubSubType from a type object).
+  eprosima::fastdds::dds::Topic* topic(eprosima::fastdds::dds::TypeSupport type);
 
   eprosima::fastdds::dds::DataWriter* create_writer(eprosima::fastdds::dds::Topic* topic,
                                                     const std::string& profile);
@@ -135,8 +142,6 @@ class Participant {
   ParticipantId id() const;
 
  private:
-  eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& type_name,
-                                                      eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -147,8 +152,7 @@ class Participant {
 
 template <class PubSubType>
 eprosima::fastdds::dds::Topic* Participant::topic() {
-  eprosima::fastdds::dds::TypeSupport type(new PubSubType());
-  return find_or_create_topic(type.get_type_name(), type);
+  return topic(eprosima::fastdds::dds::TypeSupport(new PubSubType()));
 }
 
 /// A typed writer; write() throws when Fast DDS refuses the sample (never silently dropped).

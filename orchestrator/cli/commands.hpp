@@ -33,5 +33,6 @@ void register_batch_command(CLI::App& app, int& exit_code);
 void register_report_command(CLI::App& app, int& exit_code);
 void register_plot_command(CLI::App& app, int& exit_code);
 void register_pki_command(CLI::App& app, int& exit_code);
+void register_echo_command(CLI::App& app, int& exit_code);
 
 }  // namespace indisim::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   indisim::cli::register_report_command(app, exit_code);
   indisim::cli::register_plot_command(app, exit_code);
   indisim::cli::register_pki_command(app, exit_code);
+  indisim::cli::register_echo_command(app, exit_code);
   indisim::analysis::register_analyze_commands(app);
   try {
     app.parse(argc, argv);

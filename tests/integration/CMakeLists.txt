@@ -11,7 +11,8 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     evtol_integration_test.cpp
     plot_test.cpp
     plugin_test.cpp
-  LIBS Eigen3::Eigen)
+    foreign_vendor_test.cpp
+  LIBS Eigen3::Eigen yaml-cpp)
 # Two libraries that are no usable controller plug-in (plugin_test.cpp): one without the
 # registration, one registered for another ABI version.
 add_library(plugin_no_registration MODULE plugin_fixtures/no_registration.cpp)
