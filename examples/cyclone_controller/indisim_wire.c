@@ -61,22 +61,24 @@ static dds_qos_t* profile_qos(enum indisim_profile profile) {
   return qos;
 }
 
+static dds_entity_t endpoint(const struct indisim_participant* p, dds_entity_t topic,
+                             enum indisim_profile profile, bool reader) {
+  dds_qos_t* qos = profile_qos(profile);
+  const dds_entity_t entity = reader ? dds_create_reader(p->subscriber, topic, qos, NULL)
+                                     : dds_create_writer(p->publisher, topic, qos, NULL);
+  dds_delete_qos(qos);
+  indisim_check(entity, reader ? "cannot create a DDS reader" : "cannot create a DDS writer");
+  return entity;
+}
+
 dds_entity_t indisim_reader(const struct indisim_participant* p, dds_entity_t topic,
                             enum indisim_profile profile) {
-  dds_qos_t* qos = profile_qos(profile);
-  const dds_entity_t reader = dds_create_reader(p->subscriber, topic, qos, NULL);
-  dds_delete_qos(qos);
-  indisim_check(reader, "cannot create a DDS reader");
-  return reader;
+  return endpoint(p, topic, profile, true);
 }
 
 dds_entity_t indisim_writer(const struct indisim_participant* p, dds_entity_t topic,
                             enum indisim_profile profile) {
-  dds_qos_t* qos = profile_qos(profile);
-  const dds_entity_t writer = dds_create_writer(p->publisher, topic, qos, NULL);
-  dds_delete_qos(qos);
-  indisim_check(writer, "cannot create a DDS writer");
-  return writer;
+  return endpoint(p, topic, profile, false);
 }
 
 int32_t indisim_matched_readers(dds_entity_t writer) {

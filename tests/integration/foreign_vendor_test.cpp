@@ -103,13 +103,13 @@ double last_x(const YAML::Node& frame) {
 // The seed 000 linear INDI law in C on Cyclone DDS, joined as a standby and swapped in at t = 6 s,
 // computes with the same operations in the same order as the built-in indi, so the run's trace is
 // the built-in run's to the last byte (the same law on the same numbers), and the run records the
-// join and the swap.
+// controller and the swap.
 TEST(CycloneController, TakesOverTheLinearScenarioAndFliesItToTheBuiltInIndisBytes) {
   TempDir dir;
   if (const std::string reason = build_cyclone_example(dir / "build.log"); !reason.empty())
     GTEST_SKIP() << reason;
   const Completed reference = run_scenario(scenario_path("linear_siso"), dir / "builtin");
-  ASSERT_EQ(reference.exit_code, 0) << reference.standard_error;
+  ASSERT_EQ(reference.exit_code, 0) << reference.standard_output << reference.standard_error;
 
   PacedRun run(dir / "cyclone", 2.0);
   ASSERT_FALSE(run.id.empty());
@@ -125,7 +125,11 @@ TEST(CycloneController, TakesOverTheLinearScenarioAndFliesItToTheBuiltInIndisByt
 
   const std::string summary = read_text(dir / "cyclone" / "summary.json");
   EXPECT_NE(summary.find("\"to\": \"cyclone\""), std::string::npos) << summary;
-  EXPECT_TRUE(fs::exists(dir / "cyclone" / "joins" / "cyclone.yaml")) << summary;
+  // Joined while the run went on (recorded with its block), or, when the run was slow to start,
+  // ready before the first step and so a standby from the start.
+  EXPECT_TRUE(fs::exists(dir / "cyclone" / "joins" / "cyclone.yaml") ||
+              summary.find("\"cyclone\": \"shadowing\"") != std::string::npos)
+      << summary;
   EXPECT_EQ(read_text(dir / "cyclone" / "trace.csv"), read_text(dir / "builtin" / "trace.csv"))
       << "the Cyclone controller's commands differ from the built-in indi's";
 }
@@ -161,16 +165,18 @@ TEST(CycloneSubscriber, ReadsTheTruthFramesOfARunningRun) {
 // durable RUN_CONFIGURE with the run facts.
 TEST(Echo, PrintsTheTruthFramesAndTheRunControlOfARunningRunAsYaml) {
   TempDir dir;
-  PacedRun run(dir / "run", 4.0);
+  PacedRun run(dir / "run", 2.0);
   ASSERT_FALSE(run.id.empty());
   IndisimProcess truth({"echo", "truth_frames", "--run", run.id, "--count", "3", "--timeout", "10"},
                        created(dir / "truth"));
   IndisimProcess control(
       {"echo", "run_control", "--run", run.id, "--count", "1", "--timeout", "10"},
       created(dir / "control"));
-  ASSERT_EQ(truth.wait(30), 0) << truth.standard_error();
-  ASSERT_EQ(control.wait(30), 0) << control.standard_error();
-  ASSERT_EQ(run.process.wait(60), 0) << run.process.standard_error();
+  const int truth_exit = truth.wait(30);
+  const int control_exit = control.wait(30);
+  ASSERT_EQ(run.process.wait(60), 0) << run.process.standard_output();
+  ASSERT_EQ(truth_exit, 0) << truth.standard_error();
+  ASSERT_EQ(control_exit, 0) << control.standard_error();
 
   const std::uint32_t session = std::stoul(run.id.substr(0, 8), nullptr, 16);
   const Trace trace = read_trace(dir / "run" / "trace.csv");
