@@ -23,8 +23,9 @@ int shell(const std::string& command) {
 
 /// Builds the Cyclone example; the reason when it cannot (no Cyclone DDS), "" once built.
 std::string build_cyclone_example(const fs::path& log) {
-  const std::string source = std::string(INDISIM_CONFIG_DIR) + "/../examples/cyclone_controller";
-  const std::string configure = "cmake -S '" + source + "' -B '" + kExampleBuild.string() +
+  const std::string source = std::string(INDISIM_SOURCE_DIR) + "/examples/cyclone_controller";
+  const std::string cmake = std::string("'") + INDISIM_CMAKE + "'";
+  const std::string configure = cmake + " -S '" + source + "' -B '" + kExampleBuild.string() +
                                 "' -DCMAKE_BUILD_TYPE=Release > '" + log.string() + "' 2>&1";
   if (shell(configure) != 0) {
     const std::string output = read_text(log);
@@ -35,8 +36,8 @@ std::string build_cyclone_example(const fs::path& log) {
     ADD_FAILURE() << "the example does not configure:\n" << output;
     return "configuration failed";
   }
-  EXPECT_EQ(shell("cmake --build '" + kExampleBuild.string() + "' >> '" + log.string() + "' 2>&1"),
-            0)
+  EXPECT_EQ(
+      shell(cmake + " --build '" + kExampleBuild.string() + "' >> '" + log.string() + "' 2>&1"), 0)
       << read_text(log);
   return "";
 }
