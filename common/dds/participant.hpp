@@ -284,18 +284,21 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   ~Reader() override { participant_.delete_reader(reader_); }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override { dispatcher_.post(this); }
+  // Fast DDS may call this from inside create_reader, before the constructor has stored the
+  // reader (a durable sample already waiting, such as a run's CONFIGURE, or a controller joining a
+  // running run): the reader is taken from the callback, so process(), posted next, always has it
+  // and no announced sample waits for a later one.
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    reader_.store(reader, std::memory_order_release);
+    dispatcher_.post(this);
+  }
   void on_subscription_matched(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
     matched_.store(info.current_count, std::memory_order_relaxed);
   }
   void process() override {
-    // Data can be announced before create_reader() has returned (a reader created while its
-    // topic is busy, e.g. a controller joining a running run): those samples are taken at the
-    // next announcement.
     eprosima::fastdds::dds::DataReader* reader = reader_.load(std::memory_order_acquire);
-    if (reader == nullptr) return;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) on_sample_(sample_, info.sample_identity.writer_guid().guidPrefix);

@@ -44,6 +44,12 @@ const std::vector<RoleGrant>& role_grants() {
       {"swap", {"swap_request"}, {"swap_decision"}},
       {"batch", {"lane_request"}, {"worker_offer", "lane_state"}},
       {"worker", {"worker_offer", "lane_state"}, {"lane_request"}},
+      // `indisim echo` (orchestrator/cli/echo_command.cpp) observes any topic and writes none.
+      {"echo",
+       {},
+       {"run_control", "step_grant", "run_summary", "swap_decision", "truth_frames",
+        "measurement_frames", "actuator_commands", "component_status", "swap_request",
+        "lane_request", "worker_offer", "lane_state"}},
   };
   return grants;
 }

@@ -222,6 +222,7 @@ void register_echo_command(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
   add_discovery_options(*command);
+  add_security_option(*command, {"echo"});
   command->callback([options, &exit_code] {
     if (!options->run.empty() && topics().at(options->topic).workers) {
       throw CLI::ValidationError("--run", options->topic + " belongs to no run");

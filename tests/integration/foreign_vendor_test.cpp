@@ -103,8 +103,8 @@ double last_x(const YAML::Node& frame) {
 
 // The seed 000 linear INDI law in C on Cyclone DDS, joined as a standby and swapped in at t = 6 s,
 // computes with the same operations in the same order as the built-in indi, so the run's trace is
-// the built-in run's to the last byte (the same law on the same numbers), and the run records the
-// controller and the swap.
+// the built-in run's to the last byte (the same law on the same numbers) but for the column naming
+// the slot in charge, which names it from step 600; the run records the controller and the swap.
 TEST(CycloneController, TakesOverTheLinearScenarioAndFliesItToTheBuiltInIndisBytes) {
   TempDir dir;
   if (const std::string reason = build_cyclone_example(dir / "build.log"); !reason.empty())
@@ -131,8 +131,14 @@ TEST(CycloneController, TakesOverTheLinearScenarioAndFliesItToTheBuiltInIndisByt
   EXPECT_TRUE(fs::exists(dir / "cyclone" / "joins" / "cyclone.yaml") ||
               summary.find("\"cyclone\": \"shadowing\"") != std::string::npos)
       << summary;
-  EXPECT_EQ(read_text(dir / "cyclone" / "trace.csv"), read_text(dir / "builtin" / "trace.csv"))
+  const std::string trace = read_text(dir / "cyclone" / "trace.csv");
+  EXPECT_EQ(without_column(trace, "in_charge"),
+            without_column(read_text(dir / "builtin" / "trace.csv"), "in_charge"))
       << "the Cyclone controller's commands differ from the built-in indi's";
+  const auto in_charge = column_cells(trace, "in_charge");
+  ASSERT_GT(in_charge.size(), 600u);
+  EXPECT_EQ(in_charge[599], "controller");
+  EXPECT_EQ(in_charge[600], "cyclone") << "step 600 is the first the swap hands to the joined one";
 }
 
 // A Cyclone DDS subscriber decodes the truth frames Fast DDS publishes: each printed frame is the

@@ -10,6 +10,7 @@
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <chrono>
 #include <cstdlib>
@@ -213,17 +214,19 @@ struct Trace {
   }
 };
 
+inline std::vector<std::string> split_csv_line(const std::string& text) {
+  std::vector<std::string> cells;
+  std::stringstream stream(text);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) cells.push_back(cell);
+  return cells;
+}
+
 inline Trace read_trace(const fs::path& file) {
   Trace trace;
   std::ifstream in(file);
   std::string line;
-  auto split = [](const std::string& text) {
-    std::vector<std::string> cells;
-    std::stringstream stream(text);
-    std::string cell;
-    while (std::getline(stream, cell, ',')) cells.push_back(cell);
-    return cells;
-  };
+  const auto split = split_csv_line;
   if (!std::getline(in, line)) return trace;
   trace.columns = split(line);
   while (std::getline(in, line)) {
@@ -234,6 +237,42 @@ inline Trace read_trace(const fs::path& file) {
     trace.rows.push_back(std::move(row));
   }
   return trace;
+}
+
+/// The cells of `column` in a trace's text, one per row (the header not included).
+inline std::vector<std::string> column_cells(const std::string& csv, const std::string& column) {
+  std::stringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  const auto header = split_csv_line(line);
+  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
+  if (at == static_cast<long>(header.size()))
+    throw std::runtime_error("trace has no column " + column);
+  std::vector<std::string> cells;
+  while (std::getline(lines, line)) cells.push_back(split_csv_line(line).at(at));
+  return cells;
+}
+
+/// A trace's text without `column` (header and rows), so that traces of runs in which another slot
+/// was in charge can be compared byte for byte in every other column.
+inline std::string without_column(const std::string& csv, const std::string& column) {
+  std::stringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  const auto header = split_csv_line(line);
+  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
+  std::string out;
+  auto append_without = [&](const std::string& row) {
+    const auto cells = split_csv_line(row);
+    for (std::size_t i = 0, written = 0; i < cells.size(); ++i) {
+      if (static_cast<long>(i) == at) continue;
+      out += (written++ ? "," : "") + cells[i];
+    }
+    out += '\n';
+  };
+  append_without(line);
+  while (std::getline(lines, line)) append_without(line);
+  return out;
 }
 
 // ---- processes and shared memory ----
