@@ -1,5 +1,6 @@
 # Time, configuration and signal vocabulary: plain C++, no DDS.
 add_library(indisim_common STATIC
+  busy_time.cpp
   config.cpp
   output_file.cpp
   random.cpp

@@ -71,6 +71,8 @@ class RowAssembler {
   const Scorer& scorer() const { return scorer_; }
   /// Formats what is queued and closes the trace; throws when it could not be written completely.
   void close_trace();
+  /// The wall time spent on the trace (TraceWriter::busy_s), s; 0 without a trace.
+  double trace_busy_s() const { return trace_ ? trace_->busy_s() : 0.0; }
 
  private:
   struct Slot {

@@ -199,7 +199,7 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
   auto participant = std::make_unique<dds::Participant>(
       dds::ParticipantOptions{request.domain, session, "orchestrator", in_process});
   auto node = std::make_unique<OrchestratorNode>(*participant, dispatcher);
-  node->start(RunSpec{key, scenario, out_dir / "trace.csv", request.pace, run_id});
+  node->start(RunSpec{key, scenario, out_dir / "trace.csv", request.pace, run_id, in_process});
 
   RunResult result;
   bool finished = false;

@@ -42,6 +42,12 @@ double Scorer::total() const {
   return total;
 }
 
+std::optional<double> RunTiming::overhead_ratio(double wall_time_s) const {
+  const double components_s = plant_s + sensors_s + controller_s;
+  if (!in_process || components_s <= 0) return std::nullopt;
+  return wall_time_s / components_s;
+}
+
 std::string json_number(double value) {
   if (!std::isfinite(value)) return "null";
   return config::format_double(value);
@@ -153,6 +159,12 @@ std::string RunResult::to_json() const {
            ", \"foreign\": " + std::to_string(counters.foreign) + " }";
   }
   out += lockstep.empty() ? "},\n" : "\n  },\n";
+  const auto ratio = timing.overhead_ratio(wall_time_s);
+  out += "  \"timing\": { \"plant_s\": " + json_number(timing.plant_s) +
+         ", \"sensors_s\": " + json_number(timing.sensors_s) +
+         ", \"controller_s\": " + json_number(timing.controller_s) +
+         ", \"trace_s\": " + json_number(timing.trace_s) +
+         ", \"overhead_ratio\": " + (ratio ? json_number(*ratio) : std::string("null")) + " },\n";
   out += "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
     out += (i ? ", " : "") + json_string(warnings[i]);

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -45,6 +46,25 @@ struct ComponentCounters {
   std::int64_t frames_in = 0;
   std::int64_t out_of_order = 0;
   std::int64_t foreign = 0;
+  std::int64_t busy_ns = 0;  // wall time inside the component's library calls (RunTiming)
+};
+
+/// Where the wall time of a run went (summary.json "timing"): the wall time each component spent
+/// inside its library calls, summed over the run (standby controllers under controller_s), and the
+/// trace's copying and formatting. A measurement only: no number of the trace or the score
+/// depends on it.
+struct RunTiming {
+  double plant_s = 0;
+  double sensors_s = 0;
+  double controller_s = 0;
+  double trace_s = 0;
+  /// The components ran one after another in one process (inprocess mode), so wall time over
+  /// their sum says what delivery and bookkeeping cost (overhead_ratio); in processes mode they
+  /// overlap and no such ratio exists.
+  bool in_process = false;
+  /// wall_time_s / (plant_s + sensors_s + controller_s) in process, else nullopt (also when
+  /// nothing was measured).
+  std::optional<double> overhead_ratio(double wall_time_s) const;
 };
 
 struct SwapRecord {
@@ -105,6 +125,7 @@ struct RunResult {
   std::vector<std::string> unresponsive;
   std::map<std::string, std::string> standbys;        // standby -> "shadowing" | "not ready" ...
   std::map<std::string, ComponentCounters> lockstep;  // component -> counters
+  RunTiming timing;
   std::vector<std::string> warnings;
 
   std::string to_json() const;

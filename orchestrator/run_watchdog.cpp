@@ -107,7 +107,7 @@ std::map<std::string, ComponentCounters> RunWatchdog::counters() const {
   for (const auto& [name, seen] : components_) {
     if (!seen.heard) continue;
     out[name] = ComponentCounters{seen.status.frames_in(), seen.status.frames_out_of_order(),
-                                  seen.status.frames_foreign()};
+                                  seen.status.frames_foreign(), seen.status.busy_ns()};
   }
   return out;
 }

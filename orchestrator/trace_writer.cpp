@@ -4,6 +4,8 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "common/busy_time.hpp"
+
 namespace indisim::orchestrator {
 
 TraceWriter::TraceWriter(const std::filesystem::path& file, const SignalLayout& truth,
@@ -46,6 +48,7 @@ void TraceWriter::write_row(Nanoseconds t, std::span<const double> truth,
                             std::span<const double> standby_commands) {
   if (const int error = write_error_.load(std::memory_order_relaxed); error != 0)
     throw std::runtime_error(output_error(file_->path(), error));
+  BusyTimer busy(queueing_ns_);
   filling_.times.push_back(t);
   for (const auto part : {truth, reference, measured, command, diagnostics, standby_commands}) {
     filling_.values.insert(filling_.values.end(), part.begin(), part.end());
@@ -76,7 +79,10 @@ void TraceWriter::format_blocks() {
     queued_.erase(queued_.begin());
     changed_.notify_all();
     lock.unlock();
-    format(block);
+    {
+      BusyTimer busy(formatting_ns_);
+      format(block);
+    }
     block.times.clear();
     block.values.clear();
     block.stale.clear();

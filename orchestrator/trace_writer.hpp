@@ -51,6 +51,9 @@ class TraceWriter {
   /// under a temporary name until then); throws with the path and the system's reason when it
   /// could not be written completely, and the trace is then removed.
   void close();
+  /// Wall time spent on the trace: copying rows in write_row() and formatting and writing them on
+  /// the formatter thread, s (summary.json timing.trace_s). Complete once close() returned.
+  double busy_s() const { return ns_to_seconds(queueing_ns_ + formatting_ns_); }
 
  private:
   // Rows as written: per row its time, then the doubles in column order, the stale flags and
@@ -75,6 +78,8 @@ class TraceWriter {
   std::size_t command_columns_ = 0;  // between the stale flags and in_charge: commands, diagnostics
   std::size_t standby_columns_ = 0;  // after in_charge
   std::string line_;                 // formatter thread only
+  std::int64_t formatting_ns_ = 0;   // formatter thread only (read once it has ended)
+  std::int64_t queueing_ns_ = 0;     // simulation thread only
 
   Block filling_;  // simulation thread only
   std::mutex mutex_;

@@ -74,6 +74,7 @@ void StatusReporter::update(const RunKey& key, ComponentState state, std::int64_
   status.frames_in(counters.frames_in);
   status.frames_out_of_order(counters.out_of_order);
   status.frames_foreign(counters.foreign);
+  status.busy_ns(counters.busy_ns);
   status.reason(reason);
   publish_locked(status);
   if (state == COMPONENT_DONE || state == COMPONENT_FAILED) {
@@ -95,6 +96,7 @@ void StatusReporter::progress(const RunKey& key, std::int64_t step, std::int64_t
   found->second.frames_in(counters.frames_in);
   found->second.frames_out_of_order(counters.out_of_order);
   found->second.frames_foreign(counters.foreign);
+  found->second.busy_ns(counters.busy_ns);
 }
 
 void StatusReporter::describe(const RunKey& key, const std::string& block_yaml) {

@@ -61,6 +61,9 @@ struct LockstepCounters {
   std::int64_t frames_in = 0;
   std::int64_t out_of_order = 0;
   std::int64_t foreign = 0;
+  /// Not a count: the wall time inside the component's library calls for the run (BusyTimer), ns,
+  /// which travels with the counters to summary.json "timing".
+  std::int64_t busy_ns = 0;
 };
 
 /// How often a component's status is published while nothing changes.

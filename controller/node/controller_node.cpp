@@ -1,5 +1,6 @@
 #include "controller/node/controller_node.hpp"
 
+#include "common/busy_time.hpp"
 #include "controller/controller_factory.hpp"
 #include "idl/ActuatorCommandsPubSubTypes.h"
 #include "idl/MeasurementFramesPubSubTypes.h"
@@ -93,16 +94,19 @@ class ControllerComponent : public dds::ComponentBase<ControllerNode> {
       return;
     }
     const Nanoseconds t_k = frame.step() * run.period;
-    run.reference->evaluate(t_k, run.reference_values);
-    ControllerInput input;
-    input.step = frame.step();
-    input.t = t_k;
-    input.measured = frame.values();
-    input.stale = frame.stale();
-    input.reference = run.reference_values;
-    input.applied_command = frame.applied_command();
-    run.controller->step(input, run.command);
-    run.controller->diagnostics(run.diagnostics);
+    {
+      BusyTimer busy(run.counters.busy_ns);
+      run.reference->evaluate(t_k, run.reference_values);
+      ControllerInput input;
+      input.step = frame.step();
+      input.t = t_k;
+      input.measured = frame.values();
+      input.stale = frame.stale();
+      input.reference = run.reference_values;
+      input.applied_command = frame.applied_command();
+      run.controller->step(input, run.command);
+      run.controller->diagnostics(run.diagnostics);
+    }
     ActuatorCommand& sample = node_.emit(key, run, frame.step(), t_k);
     sample.values(run.command);
     sample.diagnostic_names(run.diagnostic_names);

@@ -472,6 +472,19 @@ RunResult OrchestratorNode::conclude(ActiveRun& run) {
   run.result.lockstep = run.watchdog.counters();
   run.result.lockstep["orchestrator"] =
       ComponentCounters{run.rows.next_row(), run.out_of_order, foreign_ - run.foreign_before};
+  RunTiming& timing = run.result.timing;
+  timing.in_process = run.spec.in_process;
+  timing.trace_s = run.rows.trace_busy_s();
+  for (const auto& [component, counters] : run.result.lockstep) {
+    const double busy_s = ns_to_seconds(counters.busy_ns);
+    if (component == kPlantComponent) timing.plant_s = busy_s;
+    if (component == kSensorsComponent) timing.sensors_s = busy_s;
+    if (controller_of_component(component)) timing.controller_s += busy_s;
+  }
+  // Standbys are not among the components the watchdog hears: their last status says.
+  for (const auto& [component, seen] : run.standbys) {
+    if (seen.heard) timing.controller_s += ns_to_seconds(seen.status.busy_ns());
+  }
   RunSummary summary;
   summary.session(run.spec.key.session);
   summary.run(run.spec.key.run);

@@ -59,6 +59,8 @@ struct RunSpec {
   std::filesystem::path trace_file;  // empty: no trace
   double pace = 0;                   // 0: as fast as possible
   std::string run_id;
+  /// Every component of the run is in this process (summary.json timing.overhead_ratio).
+  bool in_process = false;
 };
 
 class OrchestratorNode {

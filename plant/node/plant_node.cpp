@@ -1,6 +1,7 @@
 #include "plant/node/plant_node.hpp"
 
 #include "command_path/command_path_params.hpp"
+#include "common/busy_time.hpp"
 #include "idl/ActuatorCommandsPubSubTypes.h"
 #include "idl/StepGrantPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
@@ -176,6 +177,7 @@ void PlantComponent::advance(const dds::RunKey& key, PlantRun& run,
                              const std::vector<double>& input) {
   std::optional<std::string> failure;
   if (run.next_frame == 0) {
+    BusyTimer busy(run.counters.busy_ns);
     run.runner->initial_segment(run.segment);
   } else {
     const std::int64_t k = run.next_frame - 1;
@@ -183,6 +185,7 @@ void PlantComponent::advance(const dds::RunKey& key, PlantRun& run,
     // may arrive before or after RUN_END (another writer), so counting arrivals would race.
     ++run.counters.frames_in;
     run.command = input;
+    BusyTimer busy(run.counters.busy_ns);
     failure = run.runner->step(k, run.command, run.segment);
   }
   if (failure) {

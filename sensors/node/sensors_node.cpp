@@ -1,5 +1,6 @@
 #include "sensors/node/sensors_node.hpp"
 
+#include "common/busy_time.hpp"
 #include "idl/MeasurementFramesPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
 #include "sensors/sensor_emulator.hpp"
@@ -52,8 +53,11 @@ class SensorsComponent : public dds::ComponentBase<SensorsNode> {
       return;
     }
     const Nanoseconds t_k = truth.step() * run.period;
-    run.history->append(truth.times_ns(), truth.values());
-    run.emulator->measure(t_k, *run.history, run.values, run.stale, run.sample_times);
+    {
+      BusyTimer busy(run.counters.busy_ns);
+      run.history->append(truth.times_ns(), truth.values());
+      run.emulator->measure(t_k, *run.history, run.values, run.stale, run.sample_times);
+    }
     MeasurementFrame& frame = node_.emit(key, run, truth.step(), t_k);
     frame.values(run.values);
     frame.stale(run.stale);

@@ -12,6 +12,7 @@ indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
     plot_test.cpp
     plugin_test.cpp
     foreign_vendor_test.cpp
+    timing_test.cpp
   LIBS Eigen3::Eigen yaml-cpp)
 # Two libraries that are no usable controller plug-in (plugin_test.cpp): one without the
 # registration, one registered for another ABI version.
