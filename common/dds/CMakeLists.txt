@@ -6,6 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${INDISIM_CONFIG_
 
 add_library(indisim_dds STATIC
   dispatcher.cpp
+  local_delivery.cpp
   node_support.cpp
   participant.cpp
   run_messages.cpp

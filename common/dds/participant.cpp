@@ -208,7 +208,8 @@ std::string topic_name_of(const std::string& type_name) {
 }
 
 Participant::Participant(const ParticipantOptions& options, const std::string& partition)
-    : local_only_(options.local_only) {
+    : local_only_(options.local_only),
+      partition_(partition.empty() ? session_partition(options.session) : partition) {
   load_qos_profiles();
   register_type_objects();
   auto* factory = DomainParticipantFactory::get_instance();
@@ -253,7 +254,7 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     throw std::runtime_error("cannot create the DDS participant on domain " +
                              std::to_string(options.domain));
   }
-  const std::string name = partition.empty() ? session_partition(options.session) : partition;
+  const std::string& name = partition_;
   PublisherQos publisher_qos = PUBLISHER_QOS_DEFAULT;
   publisher_qos.partition().push_back(name.c_str());
   publisher_ = participant_->create_publisher(publisher_qos);
@@ -326,6 +327,11 @@ DataReader* Participant::create_reader(Topic* topic, const std::string& profile,
                              profile);
   }
   return reader;
+}
+
+LocalChannel* Participant::local_channel(Topic* topic, const std::string& profile) {
+  if (!local_only_ || profile != "step") return nullptr;
+  return &dds::local_channel(partition_, topic->get_name());
 }
 
 void Participant::delete_reader(DataReader* reader) {

@@ -24,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "common/dds/dispatcher.hpp"
+#include "common/dds/local_delivery.hpp"
 
 namespace indisim::dds {
 
@@ -113,7 +115,8 @@ struct ParticipantOptions {
   /// The participant's role ("plant", "controller:NAME", ...): with a security directory
   /// (common/dds/security.hpp) the certificate and permissions it uses.
   std::string name = "indisim";
-  /// Every peer is in this process (inprocess mode): step traffic uses the "step_local" profile.
+  /// Every peer is in this process (inprocess mode): step traffic uses the "step_local" profile,
+  /// and goes by local delivery (local_delivery.hpp) while every reader of a writer is here.
   bool local_only = false;
 };
 
@@ -140,6 +143,9 @@ class Participant {
   void delete_reader(eprosima::fastdds::dds::DataReader* reader);
   /// The id every sample this participant writes carries.
   ParticipantId id() const;
+  /// The channel of local delivery of `topic` for endpoints on `profile`: the step topics of a
+  /// local_only participant; nullptr for the others.
+  LocalChannel* local_channel(eprosima::fastdds::dds::Topic* topic, const std::string& profile);
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -148,6 +154,7 @@ class Participant {
   std::string profile_for(const std::string& profile) const;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   bool local_only_ = false;
+  std::string partition_;
 };
 
 template <class PubSubType>
@@ -155,14 +162,22 @@ eprosima::fastdds::dds::Topic* Participant::topic() {
   return topic(eprosima::fastdds::dds::TypeSupport(new PubSubType()));
 }
 
-/// A typed writer; write() throws when Fast DDS refuses the sample (never silently dropped).
+/// A typed writer; write() throws when Fast DDS refuses the sample (never silently dropped). On a
+/// step topic of a local_only participant it hands the sample to the readers in this process
+/// directly while they are all the readers it matched (local_delivery.hpp).
 template <class Sample>
 class Writer {
  public:
   Writer() = default;
   Writer(Participant& participant, eprosima::fastdds::dds::Topic* topic, const std::string& profile)
-      : writer_(participant.create_writer(topic, profile)) {}
+      : writer_(participant.create_writer(topic, profile)),
+        local_(participant.local_channel(topic, profile)),
+        id_(participant.id()) {}
   void write(Sample& sample) {
+    if (local_ != nullptr) {
+      if (local_->deliver(&sample, id_, matched_readers())) return;
+      local_ = nullptr;  // a reader elsewhere: through Fast DDS from now on, so the order holds
+    }
     if (!writer_->write(&sample)) {
       throw std::runtime_error("DDS write failed on " + writer_->get_topic()->get_name());
     }
@@ -204,9 +219,13 @@ class Writer {
     return status.current_count;
   }
   eprosima::fastdds::dds::DataWriter* get() const { return writer_; }
+  /// The next sample goes by local delivery (every reader it matched so far is in this process).
+  bool delivers_locally() const { return local_ != nullptr; }
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  LocalChannel* local_ = nullptr;  // while it delivers locally
+  ParticipantId id_;  // the writer's participant, which its locally delivered samples carry
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> retired_;  // ended, still registered
 };
 
@@ -266,10 +285,15 @@ class BatchWriter {
 };
 
 /// A typed reader whose samples are handed to `on_sample` through the dispatcher, and then, once
-/// every sample available was taken, `on_drained` (e.g. to flush a BatchWriter).
-/// `on_sample` takes the sample, or the sample and the ParticipantId of its writer.
+/// every sample available was taken, `on_drained` (e.g. to flush a BatchWriter). On a step topic of
+/// a local_only participant it also takes the samples writers in this process deliver directly
+/// (local_delivery.hpp): those first, since a writer delivers locally only before it writes
+/// through Fast DDS. `on_sample` takes the sample, or the sample and the ParticipantId of its
+/// writer.
 template <class Sample>
-class Reader final : public eprosima::fastdds::dds::DataReaderListener, public DispatchTarget {
+class Reader final : public eprosima::fastdds::dds::DataReaderListener,
+                     public DispatchTarget,
+                     public LocalInbox {
  public:
   using Callback = std::function<void(const Sample&, const ParticipantId&)>;
   template <class OnSample>
@@ -280,8 +304,13 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
         on_sample_(with_writer(std::move(on_sample))),
         on_drained_(std::move(on_drained)) {
     reader_ = participant.create_reader(topic, profile, this);
+    local_ = participant.local_channel(topic, profile);
+    if (local_ != nullptr) local_->attach(this);
   }
-  ~Reader() override { participant_.delete_reader(reader_); }
+  ~Reader() override {
+    if (local_ != nullptr) local_->detach(this);
+    participant_.delete_reader(reader_);
+  }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
   // Fast DDS may call this from inside create_reader, before the constructor has stored the
@@ -297,7 +326,36 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
       const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
     matched_.store(info.current_count, std::memory_order_relaxed);
   }
+  /// A copy of a sample written in this process; the slots are reused, so a steady flow of samples
+  /// allocates nothing.
+  void deliver(const void* sample, const ParticipantId& writer) override {
+    {
+      std::lock_guard lock(inbox_mutex_);
+      const Sample& copy = *static_cast<const Sample*>(sample);
+      if (queued_ == inbox_.size()) {
+        inbox_.push_back(copy);
+        inbox_writers_.push_back(writer);
+      } else {
+        inbox_[queued_] = copy;
+        inbox_writers_[queued_] = writer;
+      }
+      ++queued_;
+    }
+    dispatcher_.post(this);
+  }
   void process() override {
+    for (;;) {
+      std::size_t count = 0;
+      {
+        std::lock_guard lock(inbox_mutex_);
+        std::swap(inbox_, taking_);
+        std::swap(inbox_writers_, taking_writers_);
+        count = queued_;
+        queued_ = 0;
+      }
+      if (count == 0) break;
+      for (std::size_t i = 0; i < count; ++i) on_sample_(taking_[i], taking_writers_[i]);
+    }
     eprosima::fastdds::dds::DataReader* reader = reader_.load(std::memory_order_acquire);
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
@@ -329,6 +387,13 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener, public D
   Sample sample_;
   std::atomic<int> matched_{0};
   std::atomic<eprosima::fastdds::dds::DataReader*> reader_{nullptr};
+  LocalChannel* local_ = nullptr;
+  std::mutex inbox_mutex_;
+  std::vector<Sample> inbox_;                 // samples delivered locally: the first queued_ slots
+  std::vector<ParticipantId> inbox_writers_;  // the participant that wrote each
+  std::vector<Sample> taking_;                // the slots process() hands out
+  std::vector<ParticipantId> taking_writers_;
+  std::size_t queued_ = 0;
 };
 
 }  // namespace indisim::dds
