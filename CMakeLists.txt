@@ -64,6 +64,7 @@ function(indisim_add_vehicle_subdirectories)
 endfunction()
 
 enable_testing()
+include(cmake/IndisimData.cmake)
 
 add_subdirectory(common)
 add_subdirectory(idl)

@@ -2,6 +2,7 @@
 add_library(indisim_common STATIC
   busy_time.cpp
   config.cpp
+  data_files.cpp
   output_file.cpp
   random.cpp
   run_facts.cpp

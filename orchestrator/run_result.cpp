@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/config.hpp"
+#include "orchestrator/build_info.hpp"
 
 namespace indisim::orchestrator {
 
@@ -168,7 +169,12 @@ std::string RunResult::to_json() const {
   out += "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
     out += (i ? ", " : "") + json_string(warnings[i]);
-  out += "]\n}\n";
+  out += "],\n";
+  out += "  \"build\": {";
+  const auto fields = build_info().fields();
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    out += (i ? ", " : " ") + json_string(fields[i].first) + ": " + json_string(fields[i].second);
+  out += " }\n}\n";
   return out;
 }
 

@@ -5,5 +5,4 @@ add_library(indisim_scenario STATIC
   reference.cpp
   scenario.cpp
 )
-target_compile_definitions(indisim_scenario PRIVATE INDISIM_CONFIG_DIR="${INDISIM_CONFIG_DIR}")
 target_link_libraries(indisim_scenario PUBLIC indisim_common)

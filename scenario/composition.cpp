@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/data_files.hpp"
+
 namespace indisim::scenario {
 namespace fs = std::filesystem;
 
@@ -159,9 +161,7 @@ YAML::Node load_with_includes(const fs::path& file, const std::string& key_path,
 std::vector<fs::path> profile_directories(const fs::path& scenario_file) {
   std::vector<fs::path> out{scenario_file.parent_path() / ".." / "sensors"};
   if (const char* env = std::getenv("INDISIM_CONFIG_DIR")) out.push_back(fs::path(env) / "sensors");
-#ifdef INDISIM_CONFIG_DIR
-  out.push_back(fs::path(INDISIM_CONFIG_DIR) / "sensors");
-#endif
+  out.push_back(data_file("sensors"));
   return out;
 }
 

@@ -16,6 +16,8 @@ function(indisim_add_test)
     set(serial_property RUN_SERIAL TRUE)
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
+  # Scenarios name sensor profiles that bin/../share/indisim/sensors holds (common/data_files.hpp).
+  add_dependencies(${ARG_NAME} indisim_data)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${ARG_NAME} PRIVATE
     INDISIM_CONFIG_DIR="${INDISIM_CONFIG_DIR}"

@@ -8,8 +8,6 @@ add_library(indisim_batch_core STATIC
   shard_merge.cpp
   slurm_job.cpp
 )
-target_compile_definitions(indisim_batch_core PRIVATE
-  INDISIM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_batch.py")
 target_link_libraries(indisim_batch_core PUBLIC indisim_common SQLite::SQLite3 yaml-cpp)
 
 add_library(indisim_batch STATIC

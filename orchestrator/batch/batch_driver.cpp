@@ -23,6 +23,7 @@
 #include "orchestrator/batch/result_store.hpp"
 #include "orchestrator/batch/shard.hpp"
 #include "orchestrator/batch/worker_pool.hpp"
+#include "orchestrator/build_info.hpp"
 #include "orchestrator/component_builders.hpp"
 #include "orchestrator/exit_codes.hpp"
 #include "orchestrator/process_supervisor.hpp"
@@ -44,18 +45,6 @@ std::string join_lines(const std::vector<std::string>& lines) {
   std::string out;
   for (const auto& line : lines) out += line + "\n";
   return out;
-}
-
-// The build fingerprint: a hash of this executable's bytes, so rows of different builds never pass
-// as one another.
-std::string build_fingerprint() {
-  std::ifstream in("/proc/self/exe", std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  char text[32];
-  std::snprintf(text, sizeof text, "fnv1a64:%016llx",
-                static_cast<unsigned long long>(hash_name(bytes.str())));
-  return text;
 }
 
 // The scenario of one run exactly as `indisim run` resolves it (overrides, seed recorded in the
@@ -158,6 +147,7 @@ bool open_store(ResultStore& store, const BatchSpec& spec, const scenario::Scena
   store.set_meta("sweep_keys", join_lines(sweep_keys));
   store.set_meta("run_count", std::to_string(spec.run_count()));
   if (first != nullptr) store.set_meta("metric_units", join_lines(metric_units(*first)));
+  for (const auto& [name, value] : build_info().fields()) store.set_meta("build." + name, value);
   return true;
 }
 
@@ -197,7 +187,7 @@ class BatchRunner {
         scenarios_(scenarios),
         store_(store),
         out_dir_(out_dir),
-        build_(build_fingerprint()) {}
+        build_(build_info().executable) {}
 
   bool run(std::vector<std::unique_ptr<Lane>>& lanes, std::deque<std::uint64_t>& pending,
            ProgressLine& progress, std::uint64_t& done, std::uint64_t& failed,

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/config.hpp"
+#include "common/data_files.hpp"
 #include "common/output_file.hpp"
 
 namespace indisim::batch {
@@ -129,7 +130,8 @@ std::string write_report(const fs::path& directory) {
   // Plots are a convenience on top of the tables: a missing matplotlib is a warning, not a failure.
   std::string command =
       std::string(fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3") + " " +
-      shell_quote(INDISIM_PLOT_SCRIPT) + " " + shell_quote(directory.string());
+      shell_quote(data_file("scripts/plot_batch.py").string()) + " " +
+      shell_quote(directory.string());
   for (const auto& key : sweep_keys) command += " --sweep " + shell_quote(key);
   for (const auto& key : monte_carlo_keys) command += " --monte-carlo " + shell_quote(key);
   command += " > " + shell_quote((directory / "logs" / "plot_batch.log").string()) + " 2>&1";

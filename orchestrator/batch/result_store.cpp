@@ -164,6 +164,14 @@ void ResultStore::set_meta(const std::string& key, const std::string& value) {
   insert.step();
 }
 
+std::map<std::string, std::string> ResultStore::meta_with_prefix(const std::string& prefix) const {
+  std::map<std::string, std::string> out;
+  Statement query(db_, "SELECT key, value FROM meta WHERE substr(key, 1, length(?1)) = ?1");
+  query.bind(1, prefix);
+  while (query.step()) out.emplace(query.text(0), query.text(1));
+  return out;
+}
+
 std::set<std::uint64_t> ResultStore::indices() const {
   std::set<std::uint64_t> out;
   Statement query(db_, "SELECT run_id FROM runs");

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -63,6 +64,8 @@ class ResultStore {
 
   std::optional<std::string> meta(const std::string& key) const;
   void set_meta(const std::string& key, const std::string& value);
+  /// The meta entries whose key starts with `prefix` ("build." for the build fingerprint).
+  std::map<std::string, std::string> meta_with_prefix(const std::string& prefix) const;
   /// Run indices that have a row.
   std::set<std::uint64_t> indices() const;
   /// Commits one row durably. Throws when the run index already has a row.

@@ -178,6 +178,7 @@ MergeOutcome merge_shards(const fs::path& out_dir) {
   if (!merged->meta("batch_file")) {
     for (const char* key : {"batch_file", "varied_keys", "sweep_keys", "run_count", "metric_units"})
       merged->set_meta(key, source.meta(key).value_or(""));
+    for (const auto& [key, value] : source.meta_with_prefix("build.")) merged->set_meta(key, value);
   }
   std::sort(to_add.begin(), to_add.end(),
             [](const StoredRun& a, const StoredRun& b) { return a.run_id < b.run_id; });

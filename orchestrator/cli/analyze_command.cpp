@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/output_file.hpp"
+#include "common/data_files.hpp"
 #include "orchestrator/analysis/delay_margin.hpp"
 #include "orchestrator/analysis/sampled_loop.hpp"
 #include "orchestrator/analysis/stability_map.hpp"
@@ -158,13 +159,11 @@ struct PlotOptions {
 };
 
 void add_plot_options(CLI::App& command, PlotOptions& options) {
-  command.add_option("--png", options.png, "PNG to draw (default: the CSV path with .png)");
+  command.add_option("--png", options.png, "PNG to draw")->default_str("the CSV path with .png");
   command.add_flag("--no-plot", options.no_plot, "write the CSV only");
-  command.add_option("--plot-script", options.script, "path of scripts/plot_stability.py")
-      ->capture_default_str();
-  command.add_option(
-      "--python", options.python,
-      "python interpreter with matplotlib (default: python3, then /usr/bin/python3)");
+  command.add_option("--plot-script", options.script, "the plotting script")->capture_default_str();
+  command.add_option("--python", options.python, "python interpreter with matplotlib")
+      ->default_str("python3, then /usr/bin/python3");
 }
 
 void plot(const PlotOptions& options, const std::string& csv, const std::string& title) {
@@ -222,6 +221,8 @@ void register_closed_loop(CLI::App& analyze) {
   auto options = std::make_shared<LoopOptions>();
   CLI::App* command = analyze.add_subcommand(
       "closed-loop", "spectral radius of one configuration of seed 000's Fig. 1 loop");
+  command->footer(
+      "Example: indisim analyze closed-loop --set controller.period_s=0.05 --variant both");
   add_loop_options(*command, *options);
   command->callback([options]() {
     const IndiLoopParams loop = load_loop(*options);
@@ -249,6 +250,8 @@ void register_boundary(CLI::App& analyze) {
   auto options = std::make_shared<Options>();
   CLI::App* command = analyze.add_subcommand(
       "boundary", "the mismatch lambda = G_hat_scale at which the SISO sampled loop turns stable");
+  command->footer(
+      "Example: indisim analyze boundary --set controller.period_s=0.02 --variant both");
   add_loop_options(*command, options->loop);
   command->add_option("--low", options->low, "lower end of the lambda bracket")
       ->capture_default_str();
@@ -279,6 +282,9 @@ void register_map(CLI::App& analyze) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       analyze.add_subcommand("map", "stability map over two parameters (seed 000 Figs. 2-4)");
+  command->footer(
+      "Example: indisim analyze map --x period_s:0.001:0.1:60:log --y K_x:0.1:100:60:log --out "
+      "out/map.csv");
   command
       ->add_option("--x", options->x,
                    "AXIS:FIRST:LAST:N[:log], AXIS one of period_s, F, "
@@ -322,6 +328,7 @@ void register_margin(CLI::App& analyze) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       analyze.add_subcommand("margin", "seed 003 time-delay margins and mismatch bounds");
+  command->footer("Example: indisim analyze margin --lambda 0.8 --tau 0.02 --tau-a 0.05 --k-p 10");
   command->add_option("--lambda", options->lambda, "mismatch Ghat/G (controller.G_hat_scale)")
       ->capture_default_str();
   command->add_option("--beta", options->beta, "plant pole F, 1/s")->capture_default_str();
@@ -430,6 +437,7 @@ void register_curves(CLI::App& analyze) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       analyze.add_subcommand("curves", "seed 003 Fig. 4 (open-loop) or Fig. 5 (closed-loop)");
+  command->footer("Example: indisim analyze curves --figure closed-loop --out out/fig5.csv");
   command->add_option("--figure", options->figure, "open-loop or closed-loop")
       ->required()
       ->check(CLI::IsMember({"open-loop", "closed-loop"}));
@@ -478,6 +486,7 @@ void register_curves(CLI::App& analyze) {
 
 void register_analyze_commands(CLI::App& app) {
   CLI::App* analyze = app.add_subcommand("analyze", "stability and time-delay-margin analysis");
+  analyze->footer("Example: indisim analyze margin --lambda 0.8 --tau 0.02");
   analyze->require_subcommand(1);
   register_closed_loop(*analyze);
   register_map(*analyze);

@@ -27,10 +27,8 @@ void add_shard_options(CLI::App& batch, std::string& shard, batch::SlurmOptions&
       batch.add_flag("--slurm", slurm.enabled,
                      "write OUT/batch.sbatch, a Slurm job array of --shards shards, instead of "
                      "running the batch");
-  batch
-      .add_option("--shards", slurm.shards,
-                  "array tasks of --slurm (default: the run count, at most " +
-                      std::to_string(batch::kDefaultShards) + ")")
+  batch.add_option("--shards", slurm.shards, "array tasks of --slurm")
+      ->default_str("the run count, at most " + std::to_string(batch::kDefaultShards))
       ->check(CLI::Range(1, 100000))
       ->needs(enabled);
   batch.add_option("--sbatch-args", slurm.sbatch_args, "extra sbatch options for --slurm")
@@ -46,6 +44,7 @@ const CLI::App* register_batch_merge_command(CLI::App& batch, int& exit_code) {
   auto out_dir = std::make_shared<std::string>();
   CLI::App* command = batch.add_subcommand(
       "merge", "merge the shard stores OUT/shards/*/ into OUT/results.sqlite and results.csv");
+  command->footer("Example: indisim batch merge out/example_sweep");
   command->add_option("out", *out_dir, "the --out directory of the shards")->required();
   command->callback([out_dir, &exit_code] {
     try {

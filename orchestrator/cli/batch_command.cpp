@@ -11,13 +11,13 @@ namespace indisim::cli {
 void register_batch_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<batch::BatchRequest>();
   CLI::App* command = app.add_subcommand("batch", "run a sweep or Monte Carlo batch");
+  command->footer("Example: indisim batch config/studies/example_sweep.yaml --lanes 2");
   // Not required: `indisim batch merge OUT` has none.
   command->add_option("batch", options->batch_file, "batch YAML file")->check(CLI::ExistingFile);
-  command->add_option("--out", options->out_dir, "output directory (default out/<batch name>)");
-  command
-      ->add_option("--lanes", options->lanes,
-                   "sets of component processes on this host (default: the core count; 0 with "
-                   "--workers)")
+  command->add_option("--out", options->out_dir, "output directory")
+      ->default_str("out/<batch name>");
+  command->add_option("--lanes", options->lanes, "sets of component processes on this host")
+      ->default_str("the core count; 0 with --workers")
       ->check(CLI::Range(0, 256));
   command
       ->add_option("--workers", options->workers,
@@ -26,7 +26,7 @@ void register_batch_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 256));
   command
       ->add_option("--workers-timeout", options->workers_timeout_s,
-                   "seconds to wait for the --workers (default 30; then exit 1)")
+                   "seconds to wait for the --workers (then exit 1)")
       ->check(CLI::PositiveNumber);
   add_discovery_options(*command);
   add_security_option(*command, {"batch", "orchestrator", "plant", "sensors", "controller"});

@@ -15,6 +15,8 @@ void register_keys_command(CLI::App& app, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("keys", "list every configuration key of a scenario");
+  command->footer(
+      "Example: indisim keys config/scenarios/citation_3211.yaml --set sensors.profile=phlab");
   command->add_option("scenario", options->scenario_file, "scenario YAML file")->required();
   command->add_option("--set", options->sets, "override KEY=VALUE");
   command->callback([options, &exit_code] {

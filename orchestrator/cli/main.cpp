@@ -5,12 +5,21 @@
 
 #include "common/config.hpp"
 #include "common/dds/security.hpp"
+#include "orchestrator/build_info.hpp"
 #include "orchestrator/cli/analyze_command.hpp"
 #include "orchestrator/cli/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"indisim: distributed co-simulation for INDI flight-control research"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    std::string text = indisim::version_text();
+    text.pop_back();  // CLI11 ends the line itself
+    return text;
+  });
+  // Every --help shows each option's default (inherited by the subcommands registered below).
+  app.option_defaults()->always_capture_default();
+  app.footer("Example: indisim run config/scenarios/linear_siso.yaml --mode inprocess");
   int exit_code = indisim::kExitCompleted;
   indisim::cli::register_node_command(app, exit_code);  // before run: run adds `node orchestrator`
   indisim::cli::register_run_command(app, exit_code);

@@ -81,6 +81,7 @@ void add_discovery_options(CLI::App& command) {
 void register_node_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<dds::NodeOptions>();
   CLI::App* node = app.add_subcommand("node", "run one component alone");
+  node->footer("Example: indisim node plant --peers 10.0.0.1");
   node->require_subcommand(1);
   auto add_common = [options](CLI::App* command, const std::string& role) {
     command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
@@ -94,15 +95,20 @@ void register_node_command(CLI::App& app, int& exit_code) {
     add_security_option(*command, {role});
   };
   CLI::App* plant = node->add_subcommand("plant", "the plant (vehicle dynamics, command path)");
+  plant->footer("Example: indisim node plant --peers 10.0.0.1");
   add_common(plant, "plant");
   plant->callback(
       [options, &exit_code] { exit_code = serve(plant::make_plant_node, "plant", *options); });
   CLI::App* sensors = node->add_subcommand("sensors", "the sensor and data-bus emulator");
+  sensors->footer("Example: indisim node sensors --peers 10.0.0.1");
   add_common(sensors, "sensors");
   sensors->callback([options, &exit_code] {
     exit_code = serve(sensors::make_sensors_node, "sensors", *options);
   });
   CLI::App* controller = node->add_subcommand("controller", "a controller");
+  controller->footer(
+      "Example: indisim node controller --join 3fa9c2d1-0 --name dev --controller-file "
+      "my_controller.yaml");
   add_common(controller, "controller");
   controller->add_option("--name", options->controller_name,
                          "controller: the `controller` block, or NAME for `controllers.NAME`");
@@ -118,7 +124,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
       "RUN: hot-plug into a running run (the id `indisim run` prints) as a standby");
   controller
       ->add_option("--timeout", *join_timeout_s,
-                   "with --join: seconds to wait for the run to answer (default 10; then exit 2)")
+                   "with --join: seconds to wait for the run to answer (then exit 2)")
       ->check(CLI::PositiveNumber);
   controller->callback([options, join, join_timeout_s, controller_file, &exit_code] {
     if (!controller_file->empty()) {
@@ -158,11 +164,13 @@ void register_node_command(CLI::App& app, int& exit_code) {
       "worker",
       "offer lanes of this host to batches (indisim batch --workers): runs their plant, sensors "
       "and controller processes");
-  worker->add_option("--lanes", worker_options->lanes, "lanes offered (default: the core count)")
+  worker->footer("Example: indisim node worker --lanes 2 --peers 10.0.0.1");
+  worker->add_option("--lanes", worker_options->lanes, "lanes offered")
+      ->default_str("the core count")
       ->check(CLI::Range(1, 256));
   worker->add_option("--domain", worker_options->domain, "DDS domain")->check(CLI::Range(0, 232));
   worker->add_option("--log-dir", worker_options->log_dir,
-                     "component logs, lane<N>-<component>.log (default out/worker)");
+                     "component logs, lane<N>-<component>.log");
   add_discovery_options(*worker);
   add_security_option(*worker, {"worker", "plant", "sensors", "controller"});
   worker->callback([worker_options, &exit_code] { exit_code = serve_worker(*worker_options); });

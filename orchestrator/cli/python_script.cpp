@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "common/data_files.hpp"
+
 extern char** environ;
 
 namespace indisim::cli {
@@ -31,7 +33,7 @@ int run_process(const std::vector<std::string>& argv, bool quiet) {
 }  // namespace
 
 std::string script_path(const std::string& name) {
-  return std::string(INDISIM_SOURCE_DIR) + "/scripts/" + name;
+  return data_file("scripts/" + name).string();
 }
 
 std::optional<int> run_matplotlib_script(const std::string& python, const std::string& script,

@@ -8,7 +8,7 @@
 
 namespace indisim::cli {
 
-/// The path of scripts/`name`.
+/// The path of scripts/`name` as the executable finds it (common/data_files.hpp).
 std::string script_path(const std::string& name);
 
 /// Runs `python script arguments...` with the first interpreter that imports matplotlib: `python`

@@ -13,6 +13,7 @@ void register_report_command(CLI::App& app, int& exit_code) {
   auto directory = std::make_shared<std::string>();
   CLI::App* command =
       app.add_subcommand("report", "summarise a batch: DIR/report.md, report.csv, plots/");
+  command->footer("Example: indisim report out/example_sweep");
   command->add_option("dir", *directory, "batch output directory")->required();
   command->callback([directory, &exit_code] {
     if (!batch::ResultStore::exists(*directory)) {

@@ -47,18 +47,21 @@ void add_run_options(CLI::App& command, RunOptions& options, bool with_mode) {
   orchestrator::RunRequest& request = options.request;
   command.add_option("scenario", request.scenario_file, "scenario YAML file")->required();
   command.add_option("--set", request.sets, "override KEY=VALUE (VALUE is YAML flow)");
-  command.add_option("--seed", request.seed, "run seed (default: the scenario's)")
+  command.add_option("--seed", request.seed, "run seed")
+      ->default_str("the scenario's")
       ->check(CLI::NonNegativeNumber);
   if (with_mode) {
     command.add_option("--mode", options.mode, "processes | inprocess")
         ->check(CLI::IsMember({"processes", "inprocess"}));
   }
-  command.add_option("--out", request.out_dir, "output directory (default out/<scenario name>)");
+  command.add_option("--out", request.out_dir, "output directory")
+      ->default_str("out/<scenario name>");
   command
       .add_option("--swap", request.swaps, "T:NAME[,T:NAME...] hand control to controllers.NAME")
       ->delimiter(',');
   command
       .add_option("--pace", request.pace, "hold the run to F times real time (changes no number)")
+      ->default_str("as fast as possible")
       ->check(CLI::PositiveNumber);
   command.add_option("--domain", request.domain, "DDS domain")->check(CLI::Range(0, 232));
   command.add_option("--test-slow", options.test_slow,
@@ -76,6 +79,9 @@ void add_run_options(CLI::App& command, RunOptions& options, bool with_mode) {
 void register_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = app.add_subcommand("run", "run one scenario");
+  command->footer(
+      "Example: indisim run config/scenarios/missile_pitch_rate.yaml --swap 2.5:pi_incremental "
+      "--mode inprocess");
   add_run_options(*command, *options, true);
   command->callback([options, &exit_code] { exit_code = run(*options, true); });
 
@@ -84,6 +90,9 @@ void register_run_command(CLI::App& app, int& exit_code) {
   CLI::App* node = app.get_subcommand("node");
   CLI::App* orchestrator =
       node->add_subcommand("orchestrator", "orchestrate one run whose components run elsewhere");
+  orchestrator->footer(
+      "Example: indisim node orchestrator config/scenarios/linear_siso.yaml --peers "
+      "10.0.0.2,10.0.0.3");
   add_run_options(*orchestrator, *options, false);
   orchestrator->callback([options, &exit_code] { exit_code = run(*options, false); });
 }

@@ -20,6 +20,7 @@ void register_swap_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       app.add_subcommand("swap", "hand control of a running run to another controller");
+  command->footer("Example: indisim swap 3fa9c2d1-0 pi_incremental --at 6.0");
   command->add_option("run", options->run, "run id, as `indisim run` prints it")->required();
   command->add_option("name", options->name, "controller name (controllers.NAME, or controller)")
       ->required();

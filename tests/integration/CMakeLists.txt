@@ -3,6 +3,7 @@
 indisim_add_test(NAME integration_test LABEL integration SERIAL TIMEOUT 180
   SOURCES
     bad_config_test.cpp
+    cli_test.cpp
     determinism_test.cpp
     exactness_test.cpp
     bebop2_test.cpp
