@@ -3,6 +3,8 @@
 #include <set>
 #include <string>
 
+#include "common/names.hpp"
+
 namespace indisim::command_path {
 namespace {
 
@@ -34,11 +36,18 @@ std::vector<CommandChannelParams> load_command_path_params(const config::ParamRe
       const auto keys = command.leaf_keys(name);
       other_vehicle_keys.insert(keys.begin(), keys.end());
     } else {
-      command.fail(name, "unknown actuator (not in the signal vocabulary)");
+      command.fail(name, "unknown actuator (not in the signal vocabulary)" +
+                             suggestion(name, actuators.names()));
     }
   }
   if (!other_vehicle_keys.empty()) {
     command.context().tolerate(command.path(), other_vehicle_keys, kOtherVehicle);
+  }
+  // `indisim keys` lists every actuator's keys, also those left at their defaults.
+  if (command.context().catalog != nullptr) {
+    for (const auto& actuator : actuators) {
+      if (!command.has(actuator.name)) (void)load_channel(command.child(actuator.name));
+    }
   }
   return channels;
 }

@@ -3,6 +3,7 @@ add_library(indisim_common STATIC
   busy_time.cpp
   config.cpp
   data_files.cpp
+  names.cpp
   output_file.cpp
   random.cpp
   run_facts.cpp

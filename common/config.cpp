@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/names.hpp"
+
 namespace indisim::config {
 namespace {
 
@@ -102,7 +104,23 @@ void LoadContext::check_node(const YAML::Node& node, const std::string& path) {
     warnings_.push_back(path + ": ignored, " + why);
     return;
   }
-  throw ConfigError(path, "unknown key");
+  throw ConfigError(
+      path, "unknown key" + suggestion(path.substr(path.rfind('.') + 1), keys_read_beside(path)));
+}
+
+std::vector<std::string> LoadContext::keys_read_beside(const std::string& path) const {
+  // Every key read is in used_ with its full path (a block read as "path."): the names one level
+  // below the parent of `path`, in sorted order, without duplicates.
+  const auto dot = path.rfind('.');
+  const std::string parent = dot == std::string::npos ? "" : path.substr(0, dot + 1);
+  std::vector<std::string> out;
+  for (auto it = used_.lower_bound(parent); it != used_.end(); ++it) {
+    if (it->compare(0, parent.size(), parent) != 0) break;
+    const std::string rest = it->substr(parent.size());
+    const std::string name = rest.substr(0, rest.find('.'));
+    if (!name.empty() && (out.empty() || out.back() != name)) out.push_back(name);
+  }
+  return out;
 }
 
 ParamReader::ParamReader(YAML::Node node, std::string path, LoadContext& context)
@@ -222,7 +240,7 @@ std::string ParamReader::text(std::string_view key, const std::string& fallback,
   if (!choices.empty()) {
     bool found = false;
     for (const auto& choice : choices) found = found || choice == result;
-    if (!found) fail(key, "'" + result + "' is not one of " + choice_list);
+    if (!found) fail(key, "'" + result + "' is not a valid value" + suggestion(result, choices));
   }
   return result;
 }

@@ -91,6 +91,8 @@ class LoadContext {
 
  private:
   void check_node(const YAML::Node& node, const std::string& path);
+  /// The keys read at the level of `path` (its siblings that a loader knows), for suggestions.
+  std::vector<std::string> keys_read_beside(const std::string& path) const;
   std::set<std::string> used_;
   struct Tolerance {
     std::set<std::string> keys;

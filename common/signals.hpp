@@ -30,6 +30,12 @@ class SignalLayout {
   auto begin() const { return signals_.begin(); }
   auto end() const { return signals_.end(); }
 
+  /// The signal names in layout order (for error messages that list the valid ones).
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& signal : signals_) out.push_back(signal.name);
+    return out;
+  }
   std::optional<std::size_t> find(std::string_view name) const {
     for (std::size_t i = 0; i < signals_.size(); ++i) {
       if (signals_[i].name == name) return i;

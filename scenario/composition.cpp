@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/data_files.hpp"
+#include "common/names.hpp"
 
 namespace indisim::scenario {
 namespace fs = std::filesystem;
@@ -165,6 +166,18 @@ std::vector<fs::path> profile_directories(const fs::path& scenario_file) {
   return out;
 }
 
+// The profiles profile_directories() offer, sorted, each name once.
+std::vector<std::string> profile_names(const fs::path& scenario_file) {
+  std::set<std::string> names;
+  for (const auto& directory : profile_directories(scenario_file)) {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(directory, error)) {
+      if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
 void collect_leaf_paths(const YAML::Node& node, const std::string& path,
                         std::set<std::string>& out) {
   if (node.IsMap() && node.size() > 0) {
@@ -252,8 +265,10 @@ YAML::Node resolve_scenario_file(const fs::path& file, const std::vector<std::st
         break;
       }
     }
-    if (!base)
-      throw config::ConfigError("sensors.profile", "no sensor profile named '" + profile + "'");
+    if (!base) {
+      throw config::ConfigError("sensors.profile", "no sensor profile named '" + profile + "'" +
+                                                       suggestion(profile, profile_names(file)));
+    }
     base->remove("profile");
     root["sensors"] = merge(*base, sensors);
   }

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <set>
 
+#include "common/names.hpp"
+
 namespace indisim::scenario {
 namespace {
 
@@ -154,7 +156,8 @@ ReferenceGenerator::ReferenceGenerator(const config::ParamReader& block, const S
                  const std::string& key_for_errors) {
     const auto index = truth.find(name);
     if (!index)
-      shape_block.fail(key_for_errors, "'" + name + "' is not a truth signal of this model");
+      shape_block.fail(key_for_errors, "'" + name + "' is not a truth signal of this model" +
+                                           suggestion(name, truth.names()));
     signals_.add(truth[*index]);
     shapes_.push_back(load_shape(shape_block));
     offsets_.push_back(shapes_.back().relative_to_initial ? initial_truth[*index] : 0.0);

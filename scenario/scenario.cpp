@@ -1,5 +1,8 @@
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
+
+#include "common/names.hpp"
 #include "scenario/composition.hpp"
 #include "scenario/reference.hpp"
 
@@ -36,11 +39,11 @@ std::vector<ScheduledSwap> load_swaps(const YAML::Node& root, const config::Para
     if (!(t_s >= 0)) throw config::ConfigError(path + ".t_s", "must be >= 0 s");
     if (!item["to"].IsScalar()) throw config::ConfigError(path + ".to", "expected a name");
     const std::string to = item["to"].Scalar();
-    bool known = to == kMainController;
-    for (const auto& name : facts.standby_controllers) known = known || name == to;
-    if (!known) {
-      throw config::ConfigError(path + ".to",
-                                "no controller named '" + to + "' (controllers.<NAME>)");
+    std::vector<std::string> names{std::string(kMainController)};
+    names.insert(names.end(), facts.standby_controllers.begin(), facts.standby_controllers.end());
+    if (std::find(names.begin(), names.end(), to) == names.end()) {
+      throw config::ConfigError(path + ".to", "no controller named '" + to +
+                                                  "' (controllers.<NAME>)" + suggestion(to, names));
     }
     const std::int64_t step = ceil_div(seconds_to_ns(t_s), facts.period);
     if (step >= facts.steps) throw config::ConfigError(path + ".t_s", "after the end of the run");
@@ -110,7 +113,8 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   s.score_signals = top.child("score").text_list("signals", default_score);
   for (const auto& name : s.score_signals) {
     if (!facts.references.find(name)) {
-      top.child("score").fail("signals", "'" + name + "' has no reference");
+      top.child("score").fail("signals", "'" + name + "' has no reference" +
+                                             suggestion(name, facts.references.names()));
     }
   }
 

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/names.hpp"
 #include "vehicles/vehicle_catalogue.hpp"
 
 namespace indisim::sensors {
@@ -55,7 +56,15 @@ SensorParams load_sensor_params(const config::ParamReader& block, const SignalLa
       const auto keys = block.leaf_keys(name);
       other_vehicle_keys.insert(keys.begin(), keys.end());
     } else {
-      block.fail(name, "unknown signal (not in the signal vocabulary)");
+      block.fail(name,
+                 "unknown signal (not in the signal vocabulary)" + suggestion(name, truth.names()));
+    }
+  }
+  // `indisim keys` lists the keys of every signal, also of those the block leaves at their
+  // defaults (all of them under the ideal profile); a run reads nothing more.
+  if (block.context().catalog != nullptr) {
+    for (const auto& signal : truth) {
+      if (!block.has(signal.name)) (void)load_channel(block.child(signal.name), signal);
     }
   }
   params.command =

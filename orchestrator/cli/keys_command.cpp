@@ -1,17 +1,48 @@
-// `indisim keys SCENARIO.yaml [--set ...]`: every key with its type, unit, range, default and
-// current value.
+// `indisim keys SCENARIO.yaml [--set ...] [--json]`: every key with its type, unit, range, default
+// and current value.
 #include <cstdio>
 
 #include "orchestrator/cli/commands.hpp"
 #include "orchestrator/component_builders.hpp"
+#include "orchestrator/run_result.hpp"
 #include "scenario/composition.hpp"
 
 namespace indisim::cli {
+namespace {
+
+void print_table(const std::vector<config::KeyInfo>& catalog) {
+  std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", "key", "type", "unit", "range", "default",
+              "value");
+  for (const auto& key : catalog) {
+    std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", key.path.c_str(), key.type.c_str(),
+                key.unit.c_str(), key.range.c_str(), key.default_value.c_str(),
+                key.current_value.c_str());
+  }
+}
+
+// One object per key, the table's columns as text fields, in the table's order.
+void print_json(const std::vector<config::KeyInfo>& catalog) {
+  using orchestrator::json_string;
+  std::printf("[");
+  for (std::size_t i = 0; i < catalog.size(); ++i) {
+    const auto& key = catalog[i];
+    std::printf(
+        "%s\n  {\"key\": %s, \"type\": %s, \"unit\": %s, \"range\": %s, \"default\": %s, "
+        "\"value\": %s}",
+        i ? "," : "", json_string(key.path).c_str(), json_string(key.type).c_str(),
+        json_string(key.unit).c_str(), json_string(key.range).c_str(),
+        json_string(key.default_value).c_str(), json_string(key.current_value).c_str());
+  }
+  std::printf("\n]\n");
+}
+
+}  // namespace
 
 void register_keys_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string scenario_file;
     std::vector<std::string> sets;
+    bool json = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("keys", "list every configuration key of a scenario");
@@ -19,6 +50,7 @@ void register_keys_command(CLI::App& app, int& exit_code) {
       "Example: indisim keys config/scenarios/citation_3211.yaml --set sensors.profile=phlab");
   command->add_option("scenario", options->scenario_file, "scenario YAML file")->required();
   command->add_option("--set", options->sets, "override KEY=VALUE");
+  command->add_flag("--json", options->json, "print a JSON array of objects instead of a table");
   command->callback([options, &exit_code] {
     std::vector<config::KeyInfo> catalog;
     config::LoadContext context;
@@ -26,13 +58,10 @@ void register_keys_command(CLI::App& app, int& exit_code) {
     const YAML::Node root =
         scenario::resolve_scenario_file(options->scenario_file, options->sets, context);
     orchestrator::load_scenario(root, context);
-    std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", "key", "type", "unit", "range", "default",
-                "value");
-    for (const auto& key : catalog) {
-      std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", key.path.c_str(), key.type.c_str(),
-                  key.unit.c_str(), key.range.c_str(), key.default_value.c_str(),
-                  key.current_value.c_str());
-    }
+    if (options->json)
+      print_json(catalog);
+    else
+      print_table(catalog);
     exit_code = kExitCompleted;
   });
 }

@@ -42,6 +42,24 @@ TEST(BadConfig, UnknownKeyIsRejectedWithItsPath) {
                   {"plant.actuator.bogus", "unknown"});
 }
 
+// A misspelt name looked up in a list gets the valid name it resembles and the list: a key of its
+// block, a sensor profile, a controller type, a plant model and a signal.
+TEST(BadConfig, MisspeltNamesGetADidYouMeanSuggestionAndTheValidNames) {
+  expect_rejected(scenario_path("linear_siso"), {"controller.K_xx=1"},
+                  {"controller.K_xx", "unknown key; did you mean 'K_x'?", "Valid: ", "period_s"});
+  expect_rejected(scenario_path("linear_siso"), {"sensors.profile=phlba"},
+                  {"sensors.profile", "did you mean 'phlab'?", "ideal, mems_imu"});
+  expect_rejected(scenario_path("linear_siso"), {"controller.type=indii"},
+                  {"controller.type", "'indii' is not a valid value; did you mean 'indi'?"});
+  expect_rejected(scenario_path("citation_3211"), {"plant.model=citaton"},
+                  {"plant.model", "did you mean 'citation'?", "linear, citation, missile"});
+  expect_rejected(scenario_path("linear_siso"), {"sensors.xx.delay_s=0.1"},
+                  {"sensors.xx", "unknown signal", "did you mean 'x'?"});
+  // Nothing near: no question, only the list.
+  expect_rejected(scenario_path("linear_siso"), {"controller.type=zzzzzz"},
+                  {"controller.type", "; valid: indi"});
+}
+
 // A text where a matrix of numbers is expected is a type error naming the key.
 TEST(BadConfig, WrongTypeIsRejectedWithItsPath) {
   expect_rejected(scenario_path("linear_siso"), {"plant.F=abc"}, {"plant.F", "number"});
