@@ -58,6 +58,17 @@ std::shared_ptr<scenario::Scenario> resolve_run(const BatchSpec& spec, const Run
   return s;
 }
 
+// ", where KEY = VALUE (the sweep's or the Monte Carlo draw)" for the varied key at or above
+// `key_path`, so that a drawn value a key's validator rejects names the draw; empty for a key the
+// batch does not vary.
+std::string varied_value_of(const RunPoint& point, const std::string& key_path) {
+  for (const auto& [key, value] : point.varied) {
+    if (key_path == key || key_path.rfind(key + ".", 0) == 0 || key_path.rfind(key + "[", 0) == 0)
+      return ", where " + key + " = " + value;
+  }
+  return "";
+}
+
 // Every run's scenario of the shard, validated before anything starts; the first run's warnings
 // are printed.
 Scenarios validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points,
@@ -65,7 +76,14 @@ Scenarios validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& poin
   Scenarios scenarios;
   for (const auto& point : points) {
     if (!shard.contains(point.index)) continue;
-    auto s = resolve_run(spec, point);
+    std::shared_ptr<scenario::Scenario> s;
+    try {
+      s = resolve_run(spec, point);
+    } catch (const config::ConfigError& error) {
+      throw config::ConfigError(error.key_path(), "run " + std::to_string(point.index) +
+                                                      varied_value_of(point, error.key_path()) +
+                                                      ": " + error.reason());
+    }
     if (point.index == shard.index) {
       for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
     }

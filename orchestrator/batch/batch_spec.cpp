@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/config.hpp"
+#include "common/names.hpp"
 #include "common/random.hpp"
 
 namespace indisim::batch {
@@ -26,11 +29,13 @@ YAML::Node require_map(const YAML::Node& node, const std::string& path) {
   return node;
 }
 
-std::vector<double> real_pair(const YAML::Node& node, const std::string& path) {
-  if (!node.IsSequence() || node.size() != 2)
-    throw config::ConfigError(path, "expected two numbers [a, b]");
+// A list of `count` finite numbers, `shape` naming them for the error ("[lo, hi]").
+std::vector<double> reals(const YAML::Node& node, const std::string& path, std::size_t count,
+                          const std::string& shape) {
+  if (!node.IsSequence() || node.size() != count)
+    throw config::ConfigError(path, "expected " + std::to_string(count) + " numbers " + shape);
   std::vector<double> out;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     double value = NAN;
     try {
       value = node[i].as<double>();
@@ -44,10 +49,24 @@ std::vector<double> real_pair(const YAML::Node& node, const std::string& path) {
   return out;
 }
 
+const std::vector<std::string> kDistributions{"uniform", "normal", "lognormal", "truncated_normal",
+                                              "choice"};
+
+// Standard normal probability of (-inf, x].
+double normal_cdf(double x) {
+  return 0.5 * std::erfc(-x / std::numbers::sqrt2);
+}
+
+// Below this probability of [lo, hi] under the untruncated normal, rejection would need more than
+// a thousand draws per value on average: such an interval is refused.
+constexpr double kLeastTruncatedMass = 1e-3;
+
 Distribution parse_distribution(const YAML::Node& node, const std::string& path) {
   require_map(node, path);
   if (node.size() != 1) {
-    throw config::ConfigError(path, "expected exactly one of uniform, normal, lognormal, choice");
+    throw config::ConfigError(path,
+                              "expected exactly one of uniform, normal, lognormal, "
+                              "truncated_normal, choice");
   }
   const std::string kind = node.begin()->first.as<std::string>();
   const YAML::Node value = node.begin()->second;
@@ -60,7 +79,25 @@ Distribution parse_distribution(const YAML::Node& node, const std::string& path)
     for (const auto& entry : value) d.choices.push_back(flow_text(entry));
     return d;
   }
-  const auto ab = real_pair(value, where);
+  if (kind == "truncated_normal") {
+    d.kind = Distribution::Kind::truncated_normal;
+    const auto values = reals(value, where, 4, "[mean, std, lo, hi]");
+    d.a = values[0];
+    d.b = values[1];
+    d.lo = values[2];
+    d.hi = values[3];
+    if (!(d.b > 0)) throw config::ConfigError(where + "[1]", "the spread must be > 0");
+    if (!(d.lo < d.hi)) throw config::ConfigError(where, "needs lo < hi");
+    const double mass = normal_cdf((d.hi - d.a) / d.b) - normal_cdf((d.lo - d.a) / d.b);
+    if (!(mass >= kLeastTruncatedMass)) {
+      throw config::ConfigError(where, "[lo, hi] holds " + config::format_double(mass) +
+                                           " of the normal's probability, less than " +
+                                           config::format_double(kLeastTruncatedMass) +
+                                           ": use uniform, or move the interval");
+    }
+    return d;
+  }
+  const auto ab = reals(value, where, 2, "[a, b]");
   d.a = ab[0];
   d.b = ab[1];
   if (kind == "uniform") {
@@ -70,7 +107,7 @@ Distribution parse_distribution(const YAML::Node& node, const std::string& path)
     d.kind = kind == "normal" ? Distribution::Kind::normal : Distribution::Kind::lognormal;
     if (!(d.b > 0)) throw config::ConfigError(where + "[1]", "the spread must be > 0");
   } else {
-    throw config::ConfigError(where, "unknown distribution (uniform, normal, lognormal, choice)");
+    throw config::ConfigError(where, "unknown distribution" + suggestion(kind, kDistributions));
   }
   return d;
 }
@@ -101,6 +138,15 @@ std::string Distribution::draw(std::uint64_t seed, const std::string& key) const
       return config::format_double(a + b * stream.normal(0));
     case Kind::lognormal:
       return config::format_double(std::exp(a + b * stream.normal(0)));
+    case Kind::truncated_normal:
+      // Rejection: the first normal draw inside [lo, hi] is exactly truncated-normal distributed;
+      // parsing guaranteed a mass of at least kLeastTruncatedMass, so a run needs 1/mass draws on
+      // average and the bound below is never reached in practice ((1 - 1e-3)^1e6 ~ e^-1000).
+      for (std::uint64_t n = 0; n < 1000000; ++n) {
+        const double x = a + b * stream.normal(n);
+        if (x >= lo && x <= hi) return config::format_double(x);
+      }
+      throw std::runtime_error("monte_carlo.vary." + key + ": no draw inside [lo, hi]");
     case Kind::choice: {
       const auto count = static_cast<double>(choices.size());
       const auto entry = static_cast<std::size_t>(std::floor(stream.uniform(0) * count));

@@ -7,7 +7,7 @@
 //   monte_carlo:                          optional
 //     samples: N                          runs per sweep point, integer >= 1
 //     vary: { KEY: { uniform: [lo, hi] } | { normal: [mean, std] } | { lognormal: [mu, sigma] }
-//                | { choice: [V, ...] } }
+//                | { truncated_normal: [mean, std, lo, hi] } | { choice: [V, ...] } }
 // Keys are scenario key paths ("controller.K_x"); values are YAML, passed on exactly like `--set`.
 //
 // Run index: row-major over the sweep (first key slowest), Monte Carlo sample fastest:
@@ -16,8 +16,10 @@
 //   finaliser; 52 bits, so it is exact as a double and inside the scenario's seed range).
 // Monte Carlo draws are functions of the run seed alone: key K draws from RandomStream(run seed,
 //   "batch.vary.K"), draw 0 (uniform: lo + (hi - lo) u; normal: mean + std z; lognormal:
-//   exp(mu + sigma z); choice: entry floor(u k)). A run's overrides (set, then sweep, then Monte
-//   Carlo, each in file order) and its seed are therefore all that `indisim run --set ... --seed
+//   exp(mu + sigma z); truncated_normal: the first of mean + std z_n, n = 0, 1, ..., inside
+//   [lo, hi] (rejection, exact); choice: entry floor(u k)). A run's overrides (set, then sweep,
+//   then Monte Carlo, each in file order) and its seed are therefore all that `indisim run --set
+//   ... --seed
 //   ...` needs to repeat it.
 #pragma once
 
@@ -32,9 +34,10 @@
 namespace indisim::batch {
 
 struct Distribution {
-  enum class Kind { uniform, normal, lognormal, choice };
+  enum class Kind { uniform, normal, lognormal, truncated_normal, choice };
   Kind kind = Kind::uniform;
-  double a = 0, b = 0;               // uniform lo, hi; normal mean, std; lognormal mu, sigma
+  double a = 0, b = 0;    // uniform lo, hi; (truncated_)normal mean, std; lognormal mu, sigma
+  double lo = 0, hi = 0;  // truncated_normal: the interval kept
   std::vector<std::string> choices;  // choice: YAML flow text of each value
   /// The value (YAML flow text) drawn for `key` by the run with seed `run_seed`.
   std::string draw(std::uint64_t run_seed, const std::string& key) const;

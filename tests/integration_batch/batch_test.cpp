@@ -9,6 +9,7 @@
 #include <random>
 
 #include "batch_helpers.hpp"
+#include "orchestrator/batch/batch_spec.hpp"
 #include "orchestrator/batch/report.hpp"
 #include "tests/integration/png_image.hpp"
 
@@ -271,6 +272,29 @@ TEST(Report, RoundsWithUnitsAndDrawsBoxesPerSweepPointAndMonteCarloScatters) {
     EXPECT_GT(image.colours, 3) << plot;
   }
   EXPECT_FALSE(fs::exists(dir.path() / "plots" / "hist_rms.total.png"));
+}
+
+// A Monte Carlo draw the key's validator rejects (a dropout probability of 1 or more) exits 2
+// before anything runs, naming the first such run's index, the key and the value drawn; which run
+// that is follows from the documented draws (batch_spec.hpp), computed here from the file.
+TEST(Batch, AnOutOfRangeDrawNamesTheRunAndTheKey) {
+  TempDir dir;
+  const std::string body =
+      "base: " + scenario_path("linear_siso") +
+      "\nmonte_carlo: { samples: 40, vary: { sensors.x.dropout_p: { uniform: [0.5, 1.5] } } }\n";
+  const fs::path file = dir / "draws.yaml";
+  std::ofstream(file) << body;
+  const auto spec = batch::parse_batch(body, dir.path());
+  std::uint64_t first = 0;
+  while (std::stod(spec.point(first).varied.at(0).second) < 1.0) ++first;
+  const auto result = run_batch(file, dir / "out", {}, dir / "log", 60);
+  EXPECT_EQ(result.exit_code, 2) << result.standard_error;
+  const std::string expected =
+      "sensors.x.dropout_p: run " + std::to_string(first) +
+      ", where sensors.x.dropout_p = " + spec.point(first).varied.at(0).second + ": ";
+  EXPECT_NE(result.standard_error.find(expected), std::string::npos)
+      << expected << "\nnot in: " << result.standard_error;
+  EXPECT_FALSE(batch::ResultStore::exists(dir / "out"));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 
@@ -117,6 +118,52 @@ TEST(BatchSpec, DistributionsHaveTheMomentsTheirParametersDefine) {
     EXPECT_NEAR(count, 1000, 5 * std::sqrt(4000 * 0.25 * 0.75)) << value;
 }
 
+// Standard normal density and distribution function, for the closed-form moments below.
+double phi(double x) {
+  return std::exp(-0.5 * x * x) / std::sqrt(2 * std::numbers::pi);
+}
+double Phi(double x) {
+  return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
+
+// truncated_normal: [mean, std, lo, hi] draws stay inside [lo, hi] and have the mean and standard
+// deviation of the normal truncated to that interval (Johnson, Kotz & Balakrishnan, Continuous
+// Univariate Distributions vol. 1, sec. 10.1): with a = (lo - mean)/std, b = (hi - mean)/std and
+// Z = Phi(b) - Phi(a), E = mean + std (phi(a) - phi(b))/Z and
+// Var = std^2 [1 + (a phi(a) - b phi(b))/Z - ((phi(a) - phi(b))/Z)^2]. The tolerances are five
+// standard errors of N samples (the truncated law's kurtosis is below the normal's 3, so the
+// standard deviation's error is below std_t/sqrt(2N)).
+TEST(BatchSpec, TruncatedNormalHasTheClosedFormTruncatedMoments) {
+  const double mean = 1.0, std_dev = 0.5, lo = 0.6, hi = 2.5;
+  const std::uint64_t n = 20000;
+  const auto spec = parse(
+      "monte_carlo:\n  samples: 20000\n  vary:\n    plant.G: { truncated_normal: [1.0, 0.5, "
+      "0.6, 2.5] }\n");
+  double sum = 0, sum2 = 0, least = 1e9, most = -1e9;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const double x = std::stod(value_of(spec.point(i), "plant.G"));
+    sum += x;
+    sum2 += x * x;
+    least = std::min(least, x);
+    most = std::max(most, x);
+  }
+  const double a = (lo - mean) / std_dev, b = (hi - mean) / std_dev, z = Phi(b) - Phi(a);
+  const double shift = (phi(a) - phi(b)) / z;
+  const double expected_mean = mean + std_dev * shift;
+  const double expected_std =
+      std_dev * std::sqrt(1 + (a * phi(a) - b * phi(b)) / z - shift * shift);
+  const double sample_mean = sum / static_cast<double>(n);
+  const double sample_std = std::sqrt(sum2 / static_cast<double>(n) - sample_mean * sample_mean);
+  EXPECT_GE(least, lo);
+  EXPECT_LE(most, hi);
+  const double root_n = std::sqrt(static_cast<double>(n));
+  EXPECT_NEAR(sample_mean, expected_mean, 5 * expected_std / root_n);
+  EXPECT_NEAR(sample_std, expected_std, 5 * expected_std / (std::sqrt(2.0) * root_n));
+  // The truncation matters at this tolerance: the untruncated moments would fail the checks.
+  EXPECT_GT(std::abs(expected_mean - mean), 10 * expected_std / root_n);
+  EXPECT_GT(std::abs(expected_std - std_dev), 10 * expected_std / root_n);
+}
+
 // A run's draws depend on its seed alone, so re-expanding the batch (a resume) gives the same
 // values.
 TEST(BatchSpec, DrawsAreAPureFunctionOfTheRunSeed) {
@@ -126,6 +173,20 @@ TEST(BatchSpec, DrawsAreAPureFunctionOfTheRunSeed) {
   for (std::uint64_t i = 0; i < 5; ++i) EXPECT_EQ(first.point(i).varied, second.point(i).varied);
   const auto other_seed = parse("seed: 2\n" + body);
   EXPECT_NE(first.point(0).varied, other_seed.point(0).varied);
+}
+
+// A misspelt distribution gets the distribution it resembles and the list of all five.
+TEST(BatchSpec, MisspeltDistributionGetsASuggestion) {
+  try {
+    parse("monte_carlo: { vary: { plant.G: { nromal: [1, 2] } } }\n");
+    ADD_FAILURE() << "accepted";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("did you mean 'normal'? Valid: uniform, normal, "
+                        "lognormal, truncated_normal, choice"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 // Bad batch files are rejected with the key path of the problem.
@@ -146,6 +207,17 @@ TEST(BatchSpec, BadFilesNameTheKeyPath) {
             "monte_carlo.vary.plant.G.choice");
   EXPECT_EQ(error_path("monte_carlo: { vary: { plant.G: { poisson: [1, 2] } } }\n"),
             "monte_carlo.vary.plant.G.poisson");
+  EXPECT_EQ(
+      error_path("monte_carlo: { vary: { plant.G: { truncated_normal: [1, 0.1, 2, 1] } } }\n"),
+      "monte_carlo.vary.plant.G.truncated_normal");
+  EXPECT_EQ(error_path("monte_carlo: { vary: { plant.G: { truncated_normal: [1, 0, 0, 2] } } }\n"),
+            "monte_carlo.vary.plant.G.truncated_normal[1]");
+  EXPECT_EQ(error_path("monte_carlo: { vary: { plant.G: { truncated_normal: [1, 0.1, 0] } } }\n"),
+            "monte_carlo.vary.plant.G.truncated_normal");
+  // [5, 6] is 40 to 50 standard deviations above the mean: too little probability to draw from.
+  EXPECT_EQ(
+      error_path("monte_carlo: { vary: { plant.G: { truncated_normal: [1, 0.1, 5, 6] } } }\n"),
+      "monte_carlo.vary.plant.G.truncated_normal");
   EXPECT_EQ(error_path("seed: -1\n"), "seed");
   EXPECT_EQ(error_path("set: { plant.F: 1 }\nsweep: { plant.F: [1, 2] }\n"), "plant.F");
   EXPECT_THROW(parse_batch("base: no_such_file.yaml\n", kStudies), config::ConfigError);

@@ -153,5 +153,18 @@ TEST(ProgressLine, RateAndEtaCountOnlyThisInvocation) {
   EXPECT_EQ(progress.text(10, 0, 0.0), "10/40 runs done, 0 failed, 0.00 runs/s, ETA --");
 }
 
+// The terminal bar: 20 of 40 runs fill half of a 10-cell bar and read 50%; 39 of 40 round down
+// to 97% and 9 cells (a full bar only when every run is done); the counts, rate and ETA are the
+// plain line's.
+TEST(ProgressLine, TerminalBarShowsThePercentageDoneRoundedDown) {
+  const ProgressLine progress(stderr, 40, 10);
+  EXPECT_EQ(progress.bar(20, 3, 5.0, 10),
+            "[#####-----]  50% 20/40 runs, 3 failed, 2.00 runs/s, ETA 0:00:10");
+  EXPECT_EQ(progress.bar(39, 0, 14.5, 10),
+            "[#########-]  97% 39/40 runs, 0 failed, 2.00 runs/s, ETA 0:00:01");
+  EXPECT_EQ(progress.bar(40, 1, 15.0, 10),
+            "[##########] 100% 40/40 runs, 1 failed, 2.00 runs/s, ETA 0:00:00");
+}
+
 }  // namespace
 }  // namespace indisim::batch
