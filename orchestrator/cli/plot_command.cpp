@@ -22,14 +22,16 @@ void register_plot_command(CLI::App& app, int& exit_code) {
       "plot",
       "draw a run's time histories: RUN_DIR/plot_tracking.png, plot_measurements.png, "
       "plot_commands.png");
+  command->footer("Example: indisim plot out/citation_3211 --signals phi,theta,delta_e");
   command->add_option("run_dir", options->run_dir, "a run's output directory")->required();
-  command->add_option("--signals", options->signals,
-                      "comma-separated signal and actuator names to draw (default: all)");
-  command->add_option("--plot-script", options->script, "path of scripts/plot_run.py")
+  command
+      ->add_option("--signals", options->signals,
+                   "comma-separated signal and actuator names to draw")
+      ->default_str("all");
+  command->add_option("--plot-script", options->script, "the plotting script")
       ->capture_default_str();
-  command->add_option(
-      "--python", options->python,
-      "python interpreter with matplotlib (default: python3, then /usr/bin/python3)");
+  command->add_option("--python", options->python, "python interpreter with matplotlib")
+      ->default_str("python3, then /usr/bin/python3");
   command->callback([options, &exit_code] {
     const std::filesystem::path dir(options->run_dir);
     for (const char* file : {"trace.csv", "summary.json"}) {
