@@ -290,6 +290,7 @@ void add_security_option(CLI::App& command, std::vector<std::string> roles) {
 void register_pki_command(CLI::App& app, int& exit_code) {
   CLI::App* pki = app.add_subcommand("pki", "certificates and documents for --secure");
   pki->require_subcommand(1);
+  pki->footer("Example: indisim pki init out/pki --hosts lab1,lab2");
   struct Options {
     std::string dir;
     std::string hosts;
@@ -300,17 +301,19 @@ void register_pki_command(CLI::App& app, int& exit_code) {
       "init",
       "create the identity and permissions CAs, a certificate per role and host, and the "
       "signed governance and permissions documents");
+  init->footer("Example: indisim pki init out/pki --hosts lab1,lab2 --days 30");
   init->add_option("dir", options->dir, "new directory: DIR/ca and one DIR/HOST per host")
       ->required();
   init->add_option("--hosts", options->hosts, "H[,H...]: the hosts (names of your choice)")
       ->required();
-  init->add_option("--days", options->days, "validity of every certificate (default 365)")
+  init->add_option("--days", options->days, "validity of every certificate, days")
       ->check(CLI::Range(1, 36500));
   init->callback([options, &exit_code] {
     exit_code = pki_init(options->dir, split_hosts(options->hosts), options->days);
   });
   CLI::App* check = pki->add_subcommand(
       "check", "verify a security directory: chains, expiry, signatures, grants");
+  check->footer("Example: indisim pki check out/pki/lab1");
   check->add_option("dir", options->dir, "DIR of pki init, or one of its host directories")
       ->required();
   check->callback([options, &exit_code] { exit_code = pki_check(options->dir); });
