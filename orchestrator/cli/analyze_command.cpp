@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "common/output_file.hpp"
 #include "common/data_files.hpp"
+#include "common/output_file.hpp"
 #include "orchestrator/analysis/delay_margin.hpp"
 #include "orchestrator/analysis/sampled_loop.hpp"
 #include "orchestrator/analysis/stability_map.hpp"
