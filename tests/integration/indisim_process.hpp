@@ -214,12 +214,28 @@ struct Trace {
   }
 };
 
-inline std::vector<std::string> split_csv_line(const std::string& text) {
-  std::vector<std::string> cells;
-  std::stringstream stream(text);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) cells.push_back(cell);
-  return cells;
+/// The fields of one CSV line (RFC 4180 quoting: a quoted field may hold commas and "" quotes).
+inline std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        fields.back() += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        fields.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
 }
 
 inline Trace read_trace(const fs::path& file) {

@@ -19,29 +19,6 @@ using Row = std::map<std::string, std::string>;
 // Columns that legitimately differ between invocations (timing, the build).
 inline const std::set<std::string> kVolatile{"wall_time_s", "startup_s", "build"};
 
-inline std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
-        fields.back() += '"', ++i;
-      else if (c == '"')
-        quoted = false;
-      else
-        fields.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
 // results.csv without the volatile columns, keyed by run_id.
 inline std::map<std::string, Row> stable_rows(const fs::path& csv) {
   std::ifstream in(csv);
