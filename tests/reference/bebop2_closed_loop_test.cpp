@@ -34,7 +34,9 @@ TEST(Bebop2ClosedLoop, RowsEqualTheCoSimulationTrace) {
   while (std::getline(trace, line)) {
     std::vector<double> values;
     std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
+    // in_charge names a controller slot; every other column is a number.
+    for (std::string cell; std::getline(cells, cell, ',');)
+      values.push_back(header[values.size()] == "in_charge" ? 0.0 : std::stod(cell));
     ASSERT_LT(row, loop.truth_rows.size());
     for (std::size_t i = 0; i < loop.truth.size(); ++i) {
       const auto column = std::find(header.begin(), header.end(), column_name(loop.truth[i]));
