@@ -205,6 +205,7 @@ void register_echo_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EchoOptions>();
   CLI::App* command =
       app.add_subcommand("echo", "print the samples of a topic of a running co-simulation as YAML");
+  command->footer("Example: indisim echo truth_frames --run 3fa9c2d1-0 --count 3");
   command->add_option("topic", options->topic, "topic name: " + topic_list())
       ->required()
       ->check([](const std::string& name) {
@@ -217,10 +218,14 @@ void register_echo_command(CLI::App& app, int& exit_code) {
         return dds::parse_run_id(text) ? std::string() : "not a run id like 3fa9c2d1-0";
       });
   command->add_option("--count", options->count, "exit after N samples (0: until Ctrl-C)")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--timeout", options->timeout_s, "exit after S seconds (0: no limit)")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
+  command->add_option("--domain", options->domain, "DDS domain")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   add_discovery_options(*command);
   add_security_option(*command, {"echo"});
   command->callback([options, &exit_code] {
