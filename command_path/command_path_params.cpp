@@ -12,10 +12,12 @@ namespace {
 // by" this.
 constexpr const char* kOtherVehicle = "this vehicle's model (it has no such signal)";
 
-CommandChannelParams load_channel(const config::ParamReader& reader) {
+CommandChannelParams load_channel(const config::ParamReader& reader, const std::string& actuator) {
   CommandChannelParams channel;
-  channel.delay = reader.duration("delay_s", 0, {.min = 0});
-  const config::SampleClock clock = reader.sample_clock();
+  channel.delay = reader.duration(
+      "delay_s", "transport delay of the " + actuator + " command from controller to actuator, s",
+      0, {.min = 0});
+  const config::SampleClock clock = reader.sample_clock("the " + actuator + " sample-and-hold");
   channel.sample_time = clock.sample_time;
   channel.phase = clock.phase;
   return channel;
@@ -31,7 +33,7 @@ std::vector<CommandChannelParams> load_command_path_params(const config::ParamRe
   std::set<std::string> other_vehicle_keys;
   for (const auto& name : command.keys()) {
     if (const auto index = actuators.find(name)) {
-      channels[*index] = load_channel(command.child(name));
+      channels[*index] = load_channel(command.child(name), name);
     } else if (vocabulary(name)) {
       const auto keys = command.leaf_keys(name);
       other_vehicle_keys.insert(keys.begin(), keys.end());
@@ -46,7 +48,8 @@ std::vector<CommandChannelParams> load_command_path_params(const config::ParamRe
   // `indisim keys` lists every actuator's keys, also those left at their defaults.
   if (command.context().catalog != nullptr) {
     for (const auto& actuator : actuators) {
-      if (!command.has(actuator.name)) (void)load_channel(command.child(actuator.name));
+      if (!command.has(actuator.name))
+        (void)load_channel(command.child(actuator.name), actuator.name);
     }
   }
   return channels;

@@ -159,13 +159,14 @@ void ParamReader::fail(std::string_view key, const std::string& reason) const {
   throw ConfigError(key_path(key), reason);
 }
 
-void ParamReader::record(std::string_view key, const char* type, const Spec& spec,
-                         const std::string& fallback, const YAML::Node& value) const {
+void ParamReader::record(std::string_view key, std::string_view description, const char* type,
+                         const Spec& spec, const std::string& fallback,
+                         const YAML::Node& value) const {
   const std::string path = key_path(key);
   context_->mark_used(path);
   if (context_->catalog == nullptr) return;
-  context_->describe(KeyInfo{path, type, spec.unit, describe_range(spec), fallback,
-                             value && !value.IsNull() ? node_text(value) : fallback});
+  context_->describe(KeyInfo{path, std::string(description), type, spec.unit, describe_range(spec),
+                             fallback, value && !value.IsNull() ? node_text(value) : fallback});
 }
 
 double ParamReader::to_real(std::string_view key, const YAML::Node& value, const Spec& spec) const {
@@ -186,23 +187,26 @@ double ParamReader::to_real(std::string_view key, const YAML::Node& value, const
   return number;
 }
 
-double ParamReader::real(std::string_view key, double fallback, Spec spec) const {
+double ParamReader::real(std::string_view key, std::string_view description, double fallback,
+                         Spec spec) const {
   const YAML::Node value = lookup(key);
-  record(key, "real", spec, format_double(fallback), value);
+  record(key, description, "real", spec, format_double(fallback), value);
   if (!value || value.IsNull()) return fallback;
   return to_real(key, value, spec);
 }
 
-double ParamReader::required_real(std::string_view key, Spec spec) const {
+double ParamReader::required_real(std::string_view key, std::string_view description,
+                                  Spec spec) const {
   const YAML::Node value = lookup(key);
-  record(key, "real", spec, "(required)", value);
+  record(key, description, "real", spec, "(required)", value);
   if (!value || value.IsNull()) fail(key, "required key is missing");
   return to_real(key, value, spec);
 }
 
-std::int64_t ParamReader::integer(std::string_view key, std::int64_t fallback, Spec spec) const {
+std::int64_t ParamReader::integer(std::string_view key, std::string_view description,
+                                  std::int64_t fallback, Spec spec) const {
   const YAML::Node value = lookup(key);
-  record(key, "integer", spec, std::to_string(fallback), value);
+  record(key, description, "integer", spec, std::to_string(fallback), value);
   if (!value || value.IsNull()) return fallback;
   const double number = to_real(key, value, spec);
   if (number != std::floor(number) || std::fabs(number) > 9.0e15) {
@@ -211,9 +215,9 @@ std::int64_t ParamReader::integer(std::string_view key, std::int64_t fallback, S
   return static_cast<std::int64_t>(number);
 }
 
-bool ParamReader::flag(std::string_view key, bool fallback) const {
+bool ParamReader::flag(std::string_view key, std::string_view description, bool fallback) const {
   const YAML::Node value = lookup(key);
-  record(key, "bool", Spec{}, fallback ? "true" : "false", value);
+  record(key, description, "bool", Spec{}, fallback ? "true" : "false", value);
   if (!value || value.IsNull()) return fallback;
   try {
     if (value.IsScalar()) return value.as<bool>();
@@ -222,13 +226,14 @@ bool ParamReader::flag(std::string_view key, bool fallback) const {
   fail(key, "expected true or false, got '" + node_text(value) + "'");
 }
 
-std::string ParamReader::text(std::string_view key, const std::string& fallback,
+std::string ParamReader::text(std::string_view key, std::string_view description,
+                              const std::string& fallback,
                               const std::vector<std::string>& choices) const {
   const YAML::Node value = lookup(key);
   Spec spec{};
   std::string choice_list;
   for (const auto& choice : choices) choice_list += (choice_list.empty() ? "" : "|") + choice;
-  record(key, "text", spec, fallback, value);
+  record(key, description, "text", spec, fallback, value);
   if (context_->catalog != nullptr && !choice_list.empty()) {
     for (auto& info : *context_->catalog) {
       if (info.path == key_path(key)) info.range = choice_list;
@@ -245,22 +250,25 @@ std::string ParamReader::text(std::string_view key, const std::string& fallback,
   return result;
 }
 
-Nanoseconds ParamReader::duration(std::string_view key, Nanoseconds fallback, Spec spec) const {
+Nanoseconds ParamReader::duration(std::string_view key, std::string_view description,
+                                  Nanoseconds fallback, Spec spec) const {
   if (spec.unit[0] == '\0') spec.unit = "s";
-  const double seconds = real(key, ns_to_seconds(fallback), spec);
+  const double seconds = real(key, description, ns_to_seconds(fallback), spec);
   if (std::fabs(seconds) > 9.2e9) fail(key, "duration too long for int64 nanoseconds");
   return seconds_to_ns(seconds);
 }
 
-Nanoseconds ParamReader::sample_time(Nanoseconds fallback, const std::string& prefix) const {
+Nanoseconds ParamReader::sample_time(std::string_view clock, Nanoseconds fallback,
+                                     const std::string& prefix) const {
   const std::string time_key = prefix + "sample_time_s";
   const std::string rate_key = prefix + "sample_rate_hz";
   const bool has_time = has(time_key);
   const bool has_rate = has(rate_key);
   if (has_time && has_rate) fail(rate_key, "give either " + time_key + " or " + rate_key);
-  const Nanoseconds from_time =
-      duration(time_key, fallback, Spec{.unit = "s", .min = 0, .min_open = true});
-  const double rate = real(rate_key, fallback > 0 ? 1e9 / static_cast<double>(fallback) : 0.0,
+  const Nanoseconds from_time = duration(time_key, "sample period of " + std::string(clock) + ", s",
+                                         fallback, Spec{.unit = "s", .min = 0, .min_open = true});
+  const double rate = real(rate_key, "sample rate of " + std::string(clock) + ", Hz",
+                           fallback > 0 ? 1e9 / static_cast<double>(fallback) : 0.0,
                            Spec{.unit = "Hz", .min = 0, .min_open = true});
   if (has_rate) {
     const Nanoseconds period = static_cast<Nanoseconds>(std::llround(1e9 / rate));
@@ -271,10 +279,11 @@ Nanoseconds ParamReader::sample_time(Nanoseconds fallback, const std::string& pr
   return from_time;
 }
 
-Eigen::MatrixXd ParamReader::matrix(std::string_view key, const Eigen::MatrixXd& fallback, int rows,
-                                    int cols, Spec spec) const {
+Eigen::MatrixXd ParamReader::matrix(std::string_view key, std::string_view description,
+                                    const Eigen::MatrixXd& fallback, int rows, int cols,
+                                    Spec spec) const {
   const YAML::Node value = lookup(key);
-  record(key, "matrix", spec, matrix_text(fallback), value);
+  record(key, description, "matrix", spec, matrix_text(fallback), value);
   if (!value || value.IsNull()) return fallback;
   Eigen::MatrixXd result;
   if (value.IsScalar()) {
@@ -313,10 +322,10 @@ Eigen::MatrixXd ParamReader::matrix(std::string_view key, const Eigen::MatrixXd&
   return result;
 }
 
-Eigen::VectorXd ParamReader::vector(std::string_view key, const Eigen::VectorXd& fallback, int size,
-                                    Spec spec) const {
+Eigen::VectorXd ParamReader::vector(std::string_view key, std::string_view description,
+                                    const Eigen::VectorXd& fallback, int size, Spec spec) const {
   const YAML::Node value = lookup(key);
-  record(key, "vector", spec, matrix_text(fallback.transpose()), value);
+  record(key, description, "vector", spec, matrix_text(fallback.transpose()), value);
   if (!value || value.IsNull()) return fallback;
   Eigen::VectorXd result;
   if (value.IsScalar()) {
@@ -335,12 +344,12 @@ Eigen::VectorXd ParamReader::vector(std::string_view key, const Eigen::VectorXd&
   return result;
 }
 
-std::vector<std::string> ParamReader::text_list(std::string_view key,
+std::vector<std::string> ParamReader::text_list(std::string_view key, std::string_view description,
                                                 const std::vector<std::string>& fallback) const {
   const YAML::Node value = lookup(key);
   std::string fallback_text;
   for (const auto& item : fallback) fallback_text += (fallback_text.empty() ? "" : ", ") + item;
-  record(key, "list", Spec{}, "[" + fallback_text + "]", value);
+  record(key, description, "list", Spec{}, "[" + fallback_text + "]", value);
   if (!value || value.IsNull()) return fallback;
   std::vector<std::string> result;
   if (value.IsScalar()) return {value.Scalar()};
@@ -372,10 +381,11 @@ std::set<std::string> keys_read_by(const KeyReader& read, const std::string& pre
   return keys;
 }
 
-SampleClock ParamReader::sample_clock() const {
+SampleClock ParamReader::sample_clock(std::string_view clock_name) const {
   SampleClock clock;
-  clock.sample_time = sample_time(0);
-  clock.phase = duration("phase_s", 0, {.min = 0});
+  clock.sample_time = sample_time(clock_name, 0);
+  clock.phase = duration(
+      "phase_s", "phase of the sample clock of " + std::string(clock_name) + ", s", 0, {.min = 0});
   if (clock.phase != 0 && clock.sample_time == 0) {
     fail("phase_s", "a phase needs sample_time_s or sample_rate_hz");
   }

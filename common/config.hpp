@@ -2,10 +2,12 @@
 //
 // Every component loads its parameter struct with one function that reads a ParamReader. Each read
 // names the key, its unit and its range; the reader checks type and range and throws ConfigError
-// naming the full key path. Every key read is recorded in the LoadContext, so that after all
+// naming the full key path. Each read also takes the key's description (what it is, with its unit
+// and the paper's symbol where it has one), so that no key can be read without one. Every key read
+// is recorded in the LoadContext, so that after all
 // loaders ran LoadContext::check_unused() can reject keys nobody read (a typo is an error, never
-// silently ignored) and `indisim keys` can list every key with its type, unit, range, default and
-// current value.
+// silently ignored) and `indisim keys` can list every key with its description, type, unit,
+// range, default and current value.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -39,6 +41,7 @@ class ConfigError : public std::runtime_error {
 /// The description of one key, as `indisim keys` prints it.
 struct KeyInfo {
   std::string path;
+  std::string description;
   std::string type;
   std::string unit;
   std::string range;
@@ -116,30 +119,37 @@ class ParamReader {
   LoadContext& context() const { return *context_; }
   const YAML::Node& node() const { return node_; }
 
-  double real(std::string_view key, double fallback, Spec spec = {}) const;
-  double required_real(std::string_view key, Spec spec = {}) const;
-  std::int64_t integer(std::string_view key, std::int64_t fallback, Spec spec = {}) const;
-  bool flag(std::string_view key, bool fallback) const;
-  std::string text(std::string_view key, const std::string& fallback,
+  // Every read takes the key and its description ("what it is, unit"; `indisim keys` prints it).
+  double real(std::string_view key, std::string_view description, double fallback,
+              Spec spec = {}) const;
+  double required_real(std::string_view key, std::string_view description, Spec spec = {}) const;
+  std::int64_t integer(std::string_view key, std::string_view description, std::int64_t fallback,
+                       Spec spec = {}) const;
+  bool flag(std::string_view key, std::string_view description, bool fallback) const;
+  std::string text(std::string_view key, std::string_view description, const std::string& fallback,
                    const std::vector<std::string>& choices = {}) const;
   /// A duration in seconds in the file, returned in ns (rounded to nearest).
-  Nanoseconds duration(std::string_view key, Nanoseconds fallback, Spec spec = {}) const;
-  /// A sample time given either as `<prefix>sample_time_s` or `<prefix>sample_rate_hz` (not both).
+  Nanoseconds duration(std::string_view key, std::string_view description, Nanoseconds fallback,
+                       Spec spec = {}) const;
+  /// A sample time given either as `<prefix>sample_time_s` or `<prefix>sample_rate_hz` (not both),
+  /// of the clock that `clock` names in their descriptions ("the turbulence samples").
   /// Returns 0 when neither is given and fallback is 0.
-  Nanoseconds sample_time(Nanoseconds fallback, const std::string& prefix = "") const;
-  /// sample_time(0), then `phase_s` (s, >= 0); a phase without a sample time is an error (a phase
-  /// only means something on a clock of the signal's own).
-  SampleClock sample_clock() const;
+  Nanoseconds sample_time(std::string_view clock, Nanoseconds fallback,
+                          const std::string& prefix = "") const;
+  /// sample_time(clock, 0), then `phase_s` (s, >= 0); a phase without a sample time is an error (a
+  /// phase only means something on a clock of the signal's own).
+  SampleClock sample_clock(std::string_view clock) const;
   /// A matrix as a list of rows; a scalar is accepted for 1x1 and a flat list for a column
   /// (rows x 1) or a row (1 x cols) where the expected shape says so. rows/cols of -1 mean any
   /// size.
-  Eigen::MatrixXd matrix(std::string_view key, const Eigen::MatrixXd& fallback, int rows = -1,
-                         int cols = -1, Spec spec = {}) const;
+  Eigen::MatrixXd matrix(std::string_view key, std::string_view description,
+                         const Eigen::MatrixXd& fallback, int rows = -1, int cols = -1,
+                         Spec spec = {}) const;
   /// A vector as a flat list; a scalar is broadcast to `size` entries (size -1: a scalar is of
   /// length 1).
-  Eigen::VectorXd vector(std::string_view key, const Eigen::VectorXd& fallback, int size = -1,
-                         Spec spec = {}) const;
-  std::vector<std::string> text_list(std::string_view key,
+  Eigen::VectorXd vector(std::string_view key, std::string_view description,
+                         const Eigen::VectorXd& fallback, int size = -1, Spec spec = {}) const;
+  std::vector<std::string> text_list(std::string_view key, std::string_view description,
                                      const std::vector<std::string>& fallback) const;
   /// The nested mapping at `key` (an empty one when absent).
   ParamReader child(std::string_view key) const;
@@ -153,8 +163,8 @@ class ParamReader {
 
  private:
   YAML::Node lookup(std::string_view key) const;
-  void record(std::string_view key, const char* type, const Spec& spec, const std::string& fallback,
-              const YAML::Node& value) const;
+  void record(std::string_view key, std::string_view description, const char* type,
+              const Spec& spec, const std::string& fallback, const YAML::Node& value) const;
   double to_real(std::string_view key, const YAML::Node& value, const Spec& spec) const;
 
   YAML::Node node_;

@@ -38,7 +38,10 @@ std::set<std::string> keys_of_other_types(const std::string& plant_model, const 
 // must control this plant model.
 const RegisteredController& plugin_of(const config::ParamReader& block,
                                       const std::string& plant_model) {
-  const std::string library = block.text("library", "");
+  const std::string library = block.text("library",
+                                         "with type plugin: the plug-in's shared library "
+                                         "(absolute, or relative to the file that names it)",
+                                         "");
   if (library.empty()) block.fail("library", "type plugin needs the path of its library");
   try {
     const RegisteredController& entry = load_controller_plugin(library);
@@ -69,7 +72,8 @@ std::unique_ptr<Controller> build_controller(const config::ParamReader& block,
   if (names.empty()) block.fail("type", "no controller exists for plant.model " + plant_model);
   auto choices = names;
   choices.push_back(kPluginType);
-  const std::string type = block.text("type", names.front(), choices);
+  const std::string type = block.text(
+      "type", "the controller type (plugin: one from controller.library)", names.front(), choices);
   auto other_keys = keys_of_other_types(plant_model, type, block.path());
   if (type != kPluginType) other_keys.insert("library");
   block.context().tolerate(block.path(), other_keys, block.path() + ".type " + type);

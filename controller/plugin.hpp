@@ -28,7 +28,7 @@ namespace indisim::controller {
 /// The layout version of every type a plug-in shares with indisim (Controller, ControllerContext,
 /// ControllerInput, DiagnosticOutput, KeyError, ControllerDescriptor, RegisteredController,
 /// config::ParamReader and LoadContext, SignalLayout). It changes whenever one of them changes.
-inline constexpr std::uint32_t kPluginAbiVersion = 1;
+inline constexpr std::uint32_t kPluginAbiVersion = 2;
 
 /// What the exported function returns: the ABI version first, then the type, built only once the
 /// loader has accepted the version.

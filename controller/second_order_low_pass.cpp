@@ -7,12 +7,16 @@ namespace indisim::controller {
 LowPassParams load_low_pass_params(const config::ParamReader& filter_block,
                                    const LowPassParams& defaults) {
   LowPassParams params;
-  params.enabled = filter_block.flag("enabled", defaults.enabled);
-  params.natural_frequency =
-      filter_block.real("natural_frequency_rad_s", defaults.natural_frequency,
-                        {.unit = "rad/s", .min = 0, .min_open = true});
+  params.enabled = filter_block.flag("enabled",
+                                     "filters the feedback with the second-order low-pass H(s) = "
+                                     "ω_n²/(s² + 2ζω_n s + ω_n²) (seed 000 eq. (29))",
+                                     defaults.enabled);
+  params.natural_frequency = filter_block.real(
+      "natural_frequency_rad_s", "natural frequency ω_n of the low-pass filter, rad/s",
+      defaults.natural_frequency, {.unit = "rad/s", .min = 0, .min_open = true});
   params.damping_ratio =
-      filter_block.real("damping_ratio", defaults.damping_ratio, {.min = 0, .min_open = true});
+      filter_block.real("damping_ratio", "damping ratio ζ of the low-pass filter, dimensionless",
+                        defaults.damping_ratio, {.min = 0, .min_open = true});
   return params;
 }
 

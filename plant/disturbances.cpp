@@ -34,18 +34,24 @@ TimeProfile load_profile(const config::ParamReader& block, const char* axis, con
       }
     }
     TimeProfile::Piece piece;
-    const std::string shape = item.text("shape", "step", {"step", "pulse", "ramp"});
+    const std::string shape =
+        item.text("shape",
+                  "shape of this piece: step (from t_start_s on), pulse (t_start_s to t_end_s) or "
+                  "ramp (0 to amplitude over t_start_s to t_end_s)",
+                  "step", {"step", "pulse", "ramp"});
     piece.shape = shape == "step"    ? TimeProfile::Shape::step
                   : shape == "pulse" ? TimeProfile::Shape::pulse
                                      : TimeProfile::Shape::ramp;
-    piece.t_start_s = item.real("t_start_s", 0.0, {.unit = "s", .min = 0});
+    piece.t_start_s =
+        item.real("t_start_s", "start time of this piece, s", 0.0, {.unit = "s", .min = 0});
     if (piece.shape == TimeProfile::Shape::step) {
       if (item.has("t_end_s")) item.fail("t_end_s", "a step has no end (use a pulse)");
     } else {
-      piece.t_end_s =
-          item.required_real("t_end_s", {.unit = "s", .min = piece.t_start_s, .min_open = true});
+      piece.t_end_s = item.required_real("t_end_s", "end time of this piece (pulse, ramp), s",
+                                         {.unit = "s", .min = piece.t_start_s, .min_open = true});
     }
-    piece.amplitude = item.required_real("amplitude", {.unit = unit});
+    piece.amplitude = item.required_real(
+        "amplitude", "amplitude of this piece, " + std::string(unit), {.unit = unit});
     profile.pieces.push_back(piece);
   }
   block.accept_subtree(axis);
@@ -121,18 +127,24 @@ double TimeProfile::value(double t_s) const {
 
 DisturbanceParams load_disturbance_params(const config::ParamReader& block) {
   DisturbanceParams params;
-  params.wind_earth = block.vector("wind_earth_m_s", params.wind_earth, 3, {.unit = "m/s"});
+  params.wind_earth =
+      block.vector("wind_earth_m_s", "constant wind [north, east, down] in the earth frame, m/s",
+                   params.wind_earth, 3, {.unit = "m/s"});
   params.wind_profile = load_profiles(block.child("wind_profile_m_s"), "m/s");
 
   const config::ParamReader turbulence = block.child("turbulence");
   DrydenParams& dryden = params.turbulence;
-  dryden.enabled = turbulence.flag("enabled", dryden.enabled);
-  const Eigen::Vector3d sigma = turbulence.vector(
-      "sigma_m_s", Eigen::Vector3d(dryden.sigma_u, dryden.sigma_v, dryden.sigma_w), 3,
-      {.unit = "m/s", .min = 0});
-  const Eigen::Vector3d length = turbulence.vector(
-      "length_m", Eigen::Vector3d(dryden.length_u, dryden.length_v, dryden.length_w), 3,
-      {.unit = "m", .min = 0, .min_open = true});
+  dryden.enabled =
+      turbulence.flag("enabled", "adds Dryden turbulence (MIL-F-8785C forming filters) to the wind",
+                      dryden.enabled);
+  const Eigen::Vector3d sigma =
+      turbulence.vector("sigma_m_s", "turbulence intensities [σ_u, σ_v, σ_w], m/s",
+                        Eigen::Vector3d(dryden.sigma_u, dryden.sigma_v, dryden.sigma_w), 3,
+                        {.unit = "m/s", .min = 0});
+  const Eigen::Vector3d length =
+      turbulence.vector("length_m", "turbulence scale lengths [L_u, L_v, L_w], m",
+                        Eigen::Vector3d(dryden.length_u, dryden.length_v, dryden.length_w), 3,
+                        {.unit = "m", .min = 0, .min_open = true});
   dryden.sigma_u = sigma(0);
   dryden.sigma_v = sigma(1);
   dryden.sigma_w = sigma(2);
@@ -140,9 +152,11 @@ DisturbanceParams load_disturbance_params(const config::ParamReader& block) {
   dryden.length_v = length(1);
   dryden.length_w = length(2);
   dryden.airspeed =
-      turbulence.real("airspeed_m_s", dryden.airspeed, {.unit = "m/s", .min = 0, .min_open = true});
-  dryden.span = turbulence.real("span_m", dryden.span, {.unit = "m", .min = 0, .min_open = true});
-  dryden.sample_time = turbulence.sample_time(dryden.sample_time);
+      turbulence.real("airspeed_m_s", "airspeed V of the forming filters' time scales L/V, m/s",
+                      dryden.airspeed, {.unit = "m/s", .min = 0, .min_open = true});
+  dryden.span = turbulence.real("span_m", "wing span b of the rotational turbulence filters, m",
+                                dryden.span, {.unit = "m", .min = 0, .min_open = true});
+  dryden.sample_time = turbulence.sample_time("the turbulence", dryden.sample_time);
 
   params.force_body = load_profiles(block.child("force_body_N"), "N");
   params.moment_body = load_profiles(block.child("moment_body_Nm"), "N m");

@@ -283,14 +283,23 @@ IntegratorParams load_integrator_params(const config::ParamReader& block,
   static const std::vector<std::string> methods = {"adams", "bdf", "dormand_prince", "exact"};
   IntegratorParams p = defaults;
   const std::string chosen =
-      block.text("method", methods[static_cast<std::size_t>(defaults.method)], methods);
+      block.text("method",
+                 "ODE solver: adams (CVODE Adams-Moulton), bdf (CVODE BDF), dormand_prince (ARKODE "
+                 "explicit 5(4)), exact (matrix exponential, linear models)",
+                 methods[static_cast<std::size_t>(defaults.method)], methods);
   p.method = static_cast<IntegrationMethod>(std::find(methods.begin(), methods.end(), chosen) -
                                             methods.begin());
-  p.rtol = block.real("rtol", p.rtol, config::Spec{.min = 1e-14, .max = 1e-1});
-  p.atol = block.real("atol", p.atol, config::Spec{.min = 1e-16, .max = 1e-1});
-  p.max_step_s = block.real("max_step_s", p.max_step_s, config::Spec{.unit = "s", .min = 0});
-  p.max_internal_steps = block.integer("max_internal_steps", p.max_internal_steps,
-                                       config::Spec{.min = 100, .max = 1e9});
+  p.rtol =
+      block.real("rtol", "relative tolerance of the ODE solver (unused by exact), dimensionless",
+                 p.rtol, config::Spec{.min = 1e-14, .max = 1e-1});
+  p.atol = block.real(
+      "atol", "absolute tolerance of the ODE solver (unused by exact), in the state's units",
+      p.atol, config::Spec{.min = 1e-16, .max = 1e-1});
+  p.max_step_s = block.real("max_step_s", "longest internal solver step (0: no bound), s",
+                            p.max_step_s, config::Spec{.unit = "s", .min = 0});
+  p.max_internal_steps =
+      block.integer("max_internal_steps", "internal solver steps allowed per control period",
+                    p.max_internal_steps, config::Spec{.min = 100, .max = 1e9});
   return p;
 }
 

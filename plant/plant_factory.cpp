@@ -37,7 +37,8 @@ const std::vector<std::string>& plant_model_names() {
 
 PlantSetup build_plant(const config::ParamReader& plant_block, std::uint64_t run_seed) {
   PlantSetup setup;
-  setup.model_name = plant_block.text("model", "linear", plant_model_names());
+  setup.model_name =
+      plant_block.text("model", "the plant model (the vehicle)", "linear", plant_model_names());
   const RegisteredModel* entry = nullptr;
   for (const auto& candidate : models()) {
     if (candidate.name == setup.model_name) entry = &candidate;
@@ -47,7 +48,10 @@ PlantSetup build_plant(const config::ParamReader& plant_block, std::uint64_t run
   setup.integrator =
       load_integrator_params(plant_block.child("integrator"), entry->integrator_defaults);
   const double output_rate =
-      plant_block.real("output_rate_hz", 1000.0, config::Spec{.unit = "Hz", .min = 1, .max = 1e6});
+      plant_block.real("output_rate_hz",
+                       "rate of the truth grid the plant publishes to the sensor emulator (at "
+                       "least 4 points per control period), Hz",
+                       1000.0, config::Spec{.unit = "Hz", .min = 1, .max = 1e6});
   setup.output_step = static_cast<Nanoseconds>(std::llround(1e9 / output_rate));
   setup.disturbances = std::make_unique<Disturbances>(
       load_disturbance_params(plant_block.child("disturbances")), run_seed);

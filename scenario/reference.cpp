@@ -12,7 +12,7 @@ namespace {
 ReferenceShape load_shape(const config::ParamReader& block) {
   ReferenceShape s;
   const std::string kind =
-      block.text("type", "step",
+      block.text("type", "shape of the reference signal", "step",
                  {"constant", "step", "doublet", "multistep_3211", "smooth_doublet", "setpoints"});
   // Keys of the other shapes are ignored with a warning (an error with --set), like any variant's
   // keys.
@@ -25,31 +25,41 @@ ReferenceShape load_shape(const config::ParamReader& block) {
   const config::Spec positive_time{.unit = "s", .min = 0, .min_open = true};
   if (kind == "constant") {
     s.kind = ReferenceShape::Kind::constant;
-    s.value = block.real("value", 0.0);
+    s.value = block.real("value", "value of the constant reference, in the signal's unit", 0.0);
   } else if (kind == "step") {
     s.kind = ReferenceShape::Kind::step;
-    s.initial = block.real("initial", 0.0);
-    s.value = block.real("value", 1.0);
-    s.t_start_s = block.real("t_step_s", 0.0, time);
+    s.initial =
+        block.real("initial", "value of the step before t_step_s, in the signal's unit", 0.0);
+    s.value = block.real("value", "value of the step from t_step_s on, in the signal's unit", 1.0);
+    s.t_start_s = block.real("t_step_s", "time of the step, s", 0.0, time);
   } else if (kind == "doublet" || kind == "smooth_doublet") {
     s.kind =
         kind == "doublet" ? ReferenceShape::Kind::doublet : ReferenceShape::Kind::smooth_doublet;
-    s.t_start_s = block.real("t_start_s", 1.0, time);
-    s.half_width_s = block.real("half_width_s", 1.0, positive_time);
-    s.amplitude = block.real("amplitude", 1.0);
+    s.t_start_s = block.real("t_start_s", "start time t₀ of the manoeuvre, s", 1.0, time);
+    s.half_width_s =
+        block.real("half_width_s", "duration w of each half of the doublet, s", 1.0, positive_time);
+    s.amplitude =
+        block.real("amplitude", "amplitude A of the manoeuvre, in the signal's unit", 1.0);
     if (s.kind == ReferenceShape::Kind::smooth_doublet) {
-      s.rise_s = block.real("rise_s", 0.2, positive_time);
+      s.rise_s = block.real("rise_s", "duration of the cosine-ramp edges of the smooth doublet, s",
+                            0.2, positive_time);
       if (2 * s.rise_s > s.half_width_s)
         block.fail("rise_s", "must be at most half of half_width_s");
     }
-    s.repeats = static_cast<int>(block.integer("repeats", 1, config::Spec{.min = 1, .max = 1000}));
-    s.gap_s = block.real("gap_s", 0.0, time);
-    s.alternate_sign = block.flag("alternate_sign", false);
+    s.repeats = static_cast<int>(block.integer("repeats", "number of times the manoeuvre is flown",
+                                               1, config::Spec{.min = 1, .max = 1000}));
+    s.gap_s = block.real("gap_s", "pause between repeats of the manoeuvre, s", 0.0, time);
+    s.alternate_sign = block.flag("alternate_sign",
+                                  "each repeat flies the manoeuvre with the opposite sign", false);
   } else if (kind == "setpoints") {
     s.kind = ReferenceShape::Kind::setpoints;
-    s.initial = block.real("initial", 0.0);
-    const Eigen::VectorXd times = block.vector("times_s", Eigen::VectorXd(0), -1, time);
-    const Eigen::VectorXd values = block.vector("values", Eigen::VectorXd(0), -1);
+    s.initial =
+        block.real("initial", "value before the first set point, in the signal's unit", 0.0);
+    const Eigen::VectorXd times =
+        block.vector("times_s", "set-point times t_j, ascending, s", Eigen::VectorXd(0), -1, time);
+    const Eigen::VectorXd values =
+        block.vector("values", "set-point values v_j (as many as times_s), in the signal's unit",
+                     Eigen::VectorXd(0), -1);
     if (times.size() == 0) block.fail("times_s", "a list of set-point times is required");
     if (values.size() != times.size()) block.fail("values", "needs one value per entry of times_s");
     for (Eigen::Index j = 1; j < times.size(); ++j) {
@@ -57,16 +67,22 @@ ReferenceShape load_shape(const config::ParamReader& block) {
     }
     s.times_s.assign(times.data(), times.data() + times.size());
     s.values.assign(values.data(), values.data() + values.size());
-    s.time_constant_s = block.real("time_constant_s", 0.0, time);
+    s.time_constant_s = block.real(
+        "time_constant_s",
+        "time constant τ of the first-order filter that smooths the set points (0: none), s", 0.0,
+        time);
   } else {
     s.kind = ReferenceShape::Kind::multistep_3211;
-    s.t_start_s = block.real("t_start_s", 1.0, time);
-    s.unit_s = block.real("unit_s", 1.0, positive_time);
-    s.amplitude = block.real("amplitude", 1.0);
-    s.repeats = static_cast<int>(block.integer("repeats", 1, config::Spec{.min = 1, .max = 1000}));
-    s.gap_s = block.real("gap_s", 0.0, time);
+    s.t_start_s = block.real("t_start_s", "start time t₀ of the manoeuvre, s", 1.0, time);
+    s.unit_s = block.real("unit_s", "time unit Δt of the 3-2-1-1 multistep, s", 1.0, positive_time);
+    s.amplitude =
+        block.real("amplitude", "amplitude A of the manoeuvre, in the signal's unit", 1.0);
+    s.repeats = static_cast<int>(block.integer("repeats", "number of times the manoeuvre is flown",
+                                               1, config::Spec{.min = 1, .max = 1000}));
+    s.gap_s = block.real("gap_s", "pause between repeats of the manoeuvre, s", 0.0, time);
   }
-  s.relative_to_initial = block.flag("relative_to_initial", false);
+  s.relative_to_initial = block.flag(
+      "relative_to_initial", "adds the signal's trimmed value at t = 0 to the reference", false);
   return s;
 }
 
@@ -163,7 +179,9 @@ ReferenceGenerator::ReferenceGenerator(const config::ParamReader& block, const S
     offsets_.push_back(shapes_.back().relative_to_initial ? initial_truth[*index] : 0.0);
   };
   if (single) {
-    const std::string name = block.text("signal", truth.size() ? truth[0].name : "x");
+    const std::string name =
+        block.text("signal", "the truth signal this reference is for (single-signal form)",
+                   truth.size() ? truth[0].name : "x");
     add(name, block, "signal");
     return;
   }

@@ -60,27 +60,31 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   RunFacts& facts = s.facts;
   s.root = root;
   const config::ParamReader top(root, "", context);
-  facts.scenario = top.text("name", "scenario");
+  facts.scenario = top.text(
+      "name", "the scenario's name: summary.json and the default output directory out/<name>",
+      "scenario");
   // The name names the output directory (out/<name>): it must stay one directory below out/.
   if (facts.scenario.empty() || facts.scenario == "." || facts.scenario == ".." ||
       facts.scenario.find_first_of("/\\") != std::string::npos) {
     top.fail("name", "'" + facts.scenario + "' is not a name (no path separators, not . or ..)");
   }
-  top.text("description", "");
+  top.text("description", "free text about the scenario", "");
   constexpr double kMaxSeed = 9.0e15;  // seeds stay exact as doubles (YAML, JSON)
-  facts.seed =
-      static_cast<std::uint64_t>(top.integer("seed", 1, config::Spec{.min = 0, .max = kMaxSeed}));
+  facts.seed = static_cast<std::uint64_t>(top.integer(
+      "seed", "run seed of the noise, dropout and turbulence draws (--seed overrides it)", 1,
+      config::Spec{.min = 0, .max = kMaxSeed}));
   if (seed_override > static_cast<std::int64_t>(kMaxSeed)) {
     throw config::ConfigError("--seed", std::to_string(seed_override) + " is outside [0, " +
                                             config::format_double(kMaxSeed) + "]");
   }
   if (seed_override >= 0) facts.seed = static_cast<std::uint64_t>(seed_override);
-  s.duration = top.duration("duration_s", seconds_to_ns(10.0),
+  s.duration = top.duration("duration_s", "simulated duration of the run, s", seconds_to_ns(10.0),
                             config::Spec{.unit = "s", .min = 0, .max = 1e6, .min_open = true});
 
   const auto controller_block = top.child("controller");
-  facts.period = controller_block.duration("period_s", 10'000'000,
-                                           config::Spec{.unit = "s", .min = 0, .min_open = true});
+  facts.period =
+      controller_block.duration("period_s", "control period T: the run's step, s", 10'000'000,
+                                config::Spec{.unit = "s", .min = 0, .min_open = true});
   if (facts.period <= 0) controller_block.fail("period_s", "must be at least 1 ns");
   facts.steps = s.duration / facts.period;
   if (facts.steps < 1) top.fail("duration_s", "shorter than one control period");
@@ -110,7 +114,8 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   facts.references = reference.signals();
   std::vector<std::string> default_score;
   for (const auto& signal : facts.references) default_score.push_back(signal.name);
-  s.score_signals = top.child("score").text_list("signals", default_score);
+  s.score_signals = top.child("score").text_list(
+      "signals", "signals whose RMS errors add up to rms.total", default_score);
   for (const auto& name : s.score_signals) {
     if (!facts.references.find(name)) {
       top.child("score").fail("signals", "'" + name + "' has no reference" +
@@ -121,12 +126,17 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   const YAML::Node plant_node = root["plant"];
   const std::vector<std::string> main_diagnostics =
       builders.build_controller(controller_block, facts, plant_node);
-  if (top.child("trace").flag("diagnostics", false)) s.trace_diagnostics = main_diagnostics;
+  if (top.child("trace").flag(
+          "diagnostics", "trace.csv gets one column per diagnostic output of the main controller",
+          false))
+    s.trace_diagnostics = main_diagnostics;
   const auto standbys = top.child("controllers");
   for (const auto& name : standbys.keys()) {
     if (name == kMainController) standbys.fail(name, "the name 'controller' is the main block's");
     const auto block = standbys.child(name);
-    if (block.duration("period_s", facts.period) != facts.period) {
+    if (block.duration("period_s",
+                       "control period T of this standby (must equal the scenario's), s",
+                       facts.period) != facts.period) {
       block.fail("period_s", "a standby controller runs at the scenario's control period");
     }
     builders.build_controller(block, facts, plant_node);
@@ -135,15 +145,22 @@ Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
   facts.swaps = SwapSchedule(load_swaps(root, top, facts));
 
   s.hot_plug_shadow_steps =
-      top.child("hot_plug").integer("shadow_steps", 10, config::Spec{.min = 0, .max = 1e9});
+      top.child("hot_plug")
+          .integer("shadow_steps",
+                   "steps a hot-plugged controller shadows the run before it may take over", 10,
+                   config::Spec{.min = 0, .max = 1e9});
   const auto timeouts = top.child("timeouts");
   const config::Spec positive{.unit = "s", .min = 0.05, .max = 3600};
-  s.timeouts.ready_s = timeouts.real("ready_s", s.timeouts.ready_s, positive);
-  s.timeouts.step_s = timeouts.real("step_s", s.timeouts.step_s, positive);
+  s.timeouts.ready_s = timeouts.real(
+      "ready_s", "longest wait for every component to be ready after the run was configured, s",
+      s.timeouts.ready_s, positive);
+  s.timeouts.step_s = timeouts.real("step_s", "longest wall time without a new trace row, s",
+                                    s.timeouts.step_s, positive);
   // Components send a heartbeat every 0.25 s (StatusReporter): a bound below two periods would
   // fail a run for one late heartbeat.
-  s.timeouts.heartbeat_s = timeouts.real("heartbeat_s", s.timeouts.heartbeat_s,
-                                         config::Spec{.unit = "s", .min = 0.5, .max = 3600});
+  s.timeouts.heartbeat_s =
+      timeouts.real("heartbeat_s", "longest silence of a component before its process is killed, s",
+                    s.timeouts.heartbeat_s, config::Spec{.unit = "s", .min = 0.5, .max = 3600});
 
   context.check_unused(root);
   s.warnings = context.warnings();

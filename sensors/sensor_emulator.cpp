@@ -19,16 +19,26 @@ constexpr const char* kOtherVehicle = "this vehicle's model (it has no such sign
 ChannelParams load_channel(const config::ParamReader& reader, const SignalInfo& signal) {
   const std::string unit = signal.unit_suffix;
   const std::string unit_squared = unit.empty() ? std::string() : "(" + unit + ")^2";
+  // "of the measured p, rad_s": what each key acts on, and the signal's unit where it has one.
+  const std::string of_signal = " of the measured " + signal.name;
+  const std::string in_unit = unit.empty() ? std::string() : ", " + unit;
   ChannelParams channel;
-  channel.bias = reader.real("bias", 0.0, {.unit = unit.c_str()});
+  channel.bias =
+      reader.real("bias", "constant offset" + of_signal + in_unit, 0.0, {.unit = unit.c_str()});
   channel.noise_variance =
-      reader.real("noise_variance", 0.0, {.unit = unit_squared.c_str(), .min = 0});
-  const config::SampleClock clock = reader.sample_clock();
+      reader.real("noise_variance",
+                  "variance σ² of the additive Gaussian noise" + of_signal +
+                      (unit_squared.empty() ? std::string() : ", " + unit_squared),
+                  0.0, {.unit = unit_squared.c_str(), .min = 0});
+  const config::SampleClock clock = reader.sample_clock("the measured " + signal.name);
   channel.sample_time = clock.sample_time;
   channel.phase = clock.phase;
-  channel.delay = reader.duration("delay_s", 0, {.min = 0});
-  channel.quantum = reader.real("quantum", 0.0, {.unit = unit.c_str(), .min = 0});
-  channel.dropout_p = reader.real("dropout_p", 0.0, {.min = 0, .max = 1, .max_open = true});
+  channel.delay = reader.duration("delay_s", "transport delay" + of_signal + ", s", 0, {.min = 0});
+  channel.quantum = reader.real("quantum", "quantisation step" + of_signal + " (0: none)" + in_unit,
+                                0.0, {.unit = unit.c_str(), .min = 0});
+  channel.dropout_p =
+      reader.real("dropout_p", "probability in [0, 1) that a sample" + of_signal + " is lost", 0.0,
+                  {.min = 0, .max = 1, .max_open = true});
   return channel;
 }
 
@@ -44,7 +54,9 @@ Nanoseconds SensorParams::longest_delay() const {
 SensorParams load_sensor_params(const config::ParamReader& block, const SignalLayout& truth,
                                 const SignalLayout& actuators) {
   SensorParams params;
-  params.profile = block.text("profile", params.profile);
+  params.profile = block.text(
+      "profile", "the named sensor profile (config/sensors/NAME.yaml) under this block's keys",
+      params.profile);
   params.channels.assign(truth.size(), ChannelParams{});
   std::set<std::string> other_vehicle_keys;
 

@@ -29,25 +29,45 @@ std::string lost_rotors_text(const vehicles::bebop2::Bebop2Faults& faults) {
 IndiFtcParams load_indi_ftc_params(const config::ParamReader& block) {
   IndiFtcParams p;
   const std::string mode =
-      block.text("mode", "from_fault", {"from_fault", "two_opposing", "single", "nominal"});
+      block.text("mode",
+                 "flight mode: from the configured fault, or two_opposing (eqs. (25)-(45)), single "
+                 "or nominal (must fit the fault)",
+                 "from_fault", {"from_fault", "two_opposing", "single", "nominal"});
   if (mode == "two_opposing") p.mode = FlightMode::two_opposing;
   if (mode == "single") p.mode = FlightMode::single;
   if (mode == "nominal") p.mode = FlightMode::nominal;
   // |chi| of eq. (33): a magnitude up to half a turn (chi = s_l |chi| carries the sign; seed 001
   // Fig. 12 flies 180 deg).
-  p.chi = vehicles::bebop2::kDegree *
-          block.real("chi_deg", p.chi / vehicles::bebop2::kDegree,
-                     {.unit = "deg", .min = 0, .max = 180, .min_open = true});
+  p.chi =
+      vehicles::bebop2::kDegree *
+      block.real(
+          "chi_deg",
+          "|χ|, the angle of the controlled output h1 cos χ + h2 sin χ (seed 001 eq. (33)), deg",
+          p.chi / vehicles::bebop2::kDegree,
+          {.unit = "deg", .min = 0, .max = 180, .min_open = true});
   p.outer = load_position_loop_gains(block);
-  p.k_ap = block.real("k_ap", p.k_ap, {.unit = "1/s^2", .min = 0});
-  p.k_ad = block.real("k_ad", p.k_ad, {.unit = "1/s", .min = 0});
-  p.k_zp = block.real("k_zp", p.k_zp, {.unit = "1/s^2", .min = 0});
-  p.k_zd = block.real("k_zd", p.k_zd, {.unit = "1/s", .min = 0});
-  p.k_psi_p = block.real("k_psi_p", p.k_psi_p, {.unit = "1/s", .min = 0});
-  p.k_psi_d = block.real("k_psi_d", p.k_psi_d, {.unit = "-", .min = 0});
-  p.k_r = block.real("k_r", p.k_r, {.unit = "1/s", .min = 0});
-  p.filter_time_constant_s =
-      block.real("filter_time_constant_s", p.filter_time_constant_s, kPositiveTime);
+  p.k_ap = block.real("k_ap", "reduced-attitude gain k_ap of eq. (45) (seed 001 Table II), 1/s^2",
+                      p.k_ap, {.unit = "1/s^2", .min = 0});
+  p.k_ad = block.real("k_ad", "reduced-attitude damping k_ad of eq. (45) (Table II), 1/s", p.k_ad,
+                      {.unit = "1/s", .min = 0});
+  p.k_zp = block.real("k_zp", "altitude gain k_zp of eq. (45) (Table II), 1/s^2", p.k_zp,
+                      {.unit = "1/s^2", .min = 0});
+  p.k_zd = block.real("k_zd", "vertical-speed gain k_zd of eq. (45) (Table II), 1/s", p.k_zd,
+                      {.unit = "1/s", .min = 0});
+  p.k_psi_p = block.real(
+      "k_psi_p",
+      "heading gain k_psi_p of eq. (76) (nominal mode): r_ref per rad of heading error, 1/s",
+      p.k_psi_p, {.unit = "1/s", .min = 0});
+  p.k_psi_d = block.real(
+      "k_psi_d",
+      "heading-rate gain k_psi_d of eq. (76): r_ref per rad/s of heading rate, dimensionless",
+      p.k_psi_d, {.unit = "-", .min = 0});
+  p.k_r = block.real("k_r", "yaw-rate gain k_r: ν_4 per rad/s of yaw-rate error (eq. (76)), 1/s",
+                     p.k_r, {.unit = "1/s", .min = 0});
+  p.filter_time_constant_s = block.real(
+      "filter_time_constant_s",
+      "time constant of the first-order low-pass on the INDI feedback (seed 001 eq. (22)), s",
+      p.filter_time_constant_s, kPositiveTime);
   p.estimator = load_estimator_params(block.child("estimator"));
   return p;
 }

@@ -30,14 +30,23 @@ const config::Spec kPositiveTime{.unit = "s", .min = 0, .min_open = true};
 
 LqrRelaxedHoverParams load_lqr_relaxed_hover_params(const config::ParamReader& block) {
   LqrRelaxedHoverParams p;
-  p.Q_attitude = block.real("Q", p.Q_attitude, {.unit = "-", .min = 0, .min_open = true});
-  p.Q_rate = block.real("Q_rate", p.Q_rate, {.unit = "s^2", .min = 0});
-  p.R = block.real("R_N2", p.R, {.unit = "N^-2", .min = 0, .min_open = true});
+  p.Q_attitude = block.real("Q",
+                            "LQR cost on the reduced attitude h1, h2 (seed 001 section VIII, Table "
+                            "III: Q), dimensionless",
+                            p.Q_attitude, {.unit = "-", .min = 0, .min_open = true});
+  p.Q_rate = block.real("Q_rate", "LQR cost on the body rates p and q, s^2", p.Q_rate,
+                        {.unit = "s^2", .min = 0});
+  p.R = block.real("R_N2", "LQR cost on each thrust command, N^-2", p.R,
+                   {.unit = "N^-2", .min = 0, .min_open = true});
   p.actuator_time_constant_s =
-      block.real("actuator_time_constant_s", p.actuator_time_constant_s, kPositiveTime);
+      block.real("actuator_time_constant_s",
+                 "time constant τ of the thrust model f' = (f_c − f)/τ in the LQR design, s",
+                 p.actuator_time_constant_s, kPositiveTime);
   p.outer = load_position_loop_gains(block);
-  p.k_zp = block.real("k_zp", p.k_zp, {.unit = "1/s^2", .min = 0});
-  p.k_zd = block.real("k_zd", p.k_zd, {.unit = "1/s", .min = 0});
+  p.k_zp = block.real("k_zp", "altitude gain k_zp (as the INDI's eq. (45)), 1/s^2", p.k_zp,
+                      {.unit = "1/s^2", .min = 0});
+  p.k_zd = block.real("k_zd", "vertical-speed gain k_zd (as the INDI's eq. (45)), 1/s", p.k_zd,
+                      {.unit = "1/s", .min = 0});
   p.estimator = load_estimator_params(block.child("estimator"));
   return p;
 }

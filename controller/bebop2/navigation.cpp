@@ -10,14 +10,23 @@ namespace indisim::controller::bebop2 {
 
 EstimatorParams load_estimator_params(const config::ParamReader& block) {
   EstimatorParams e;
-  const std::string type = block.text("type", "measured", {"measured", "complementary"});
+  const std::string type =
+      block.text("type",
+                 "state estimate: the measurements as they are, or the complementary filter and "
+                 "position observer of seed 001 section VIII.C",
+                 "measured", {"measured", "complementary"});
   e.kind = type == "complementary" ? EstimatorKind::complementary : EstimatorKind::measured;
   e.attitude.accelerometer =
-      block.real("accelerometer_gain_1_s", e.attitude.accelerometer, {.unit = "1/s", .min = 0});
+      block.real("accelerometer_gain_1_s",
+                 "complementary filter gain of the accelerometer tilt correction, 1/s",
+                 e.attitude.accelerometer, {.unit = "1/s", .min = 0});
   e.attitude.heading =
-      block.real("heading_gain_1_s", e.attitude.heading, {.unit = "1/s", .min = 0});
-  e.position_bandwidth = block.real("position_bandwidth_rad_s", e.position_bandwidth,
-                                    {.unit = "rad/s", .min = 0, .min_open = true});
+      block.real("heading_gain_1_s", "complementary filter gain of the heading correction, 1/s",
+                 e.attitude.heading, {.unit = "1/s", .min = 0});
+  e.position_bandwidth =
+      block.real("position_bandwidth_rad_s",
+                 "bandwidth w_o of the position observer (both poles at −w_o), rad/s",
+                 e.position_bandwidth, {.unit = "rad/s", .min = 0, .min_open = true});
   return e;
 }
 

@@ -8,9 +8,12 @@ namespace indisim::controller::bebop2 {
 
 PositionLoopGains load_position_loop_gains(const config::ParamReader& block) {
   PositionLoopGains g;
-  g.k_p = block.real("k_p", g.k_p, {.unit = "1/s^2", .min = 0});
-  g.k_i = block.real("k_i", g.k_i, {.unit = "1/s^3", .min = 0});
-  g.k_d = block.real("k_d", g.k_d, {.unit = "1/s", .min = 0});
+  g.k_p = block.real("k_p", "position-loop proportional gain k_p of seed 001 eq. (23), 1/s^2",
+                     g.k_p, {.unit = "1/s^2", .min = 0});
+  g.k_i = block.real("k_i", "position-loop integral gain k_i of eq. (23), 1/s^3", g.k_i,
+                     {.unit = "1/s^3", .min = 0});
+  g.k_d = block.real("k_d", "position-loop derivative gain k_d of eq. (23), 1/s", g.k_d,
+                     {.unit = "1/s", .min = 0});
   return g;
 }
 

@@ -24,10 +24,15 @@ ScaleRamp load_scale_ramp(const config::ParamReader& controller_block) {
   const config::ParamReader block = controller_block.child("G_hat_scale_ramp");
   ScaleRamp ramp;
   const config::Spec factor{.min = 0, .min_open = true};
-  ramp.from = block.real("from", ramp.from, factor);
-  ramp.to = block.real("to", ramp.to, factor);
-  ramp.start = block.duration("start_s", ramp.start, {.unit = "s", .min = 0});
-  ramp.end = block.duration("end_s", ramp.start, {.unit = "s", .min = 0});
+  ramp.from =
+      block.real("from", "factor on G_hat_scale until start_s (seed 003's λ), dimensionless",
+                 ramp.from, factor);
+  ramp.to = block.real("to", "factor on G_hat_scale from end_s on, dimensionless", ramp.to, factor);
+  ramp.start = block.duration("start_s", "time the factor starts to change from 'from', s",
+                              ramp.start, {.unit = "s", .min = 0});
+  ramp.end = block.duration(
+      "end_s", "time the factor reaches 'to' (linear in between; equal to start_s: a step), s",
+      ramp.start, {.unit = "s", .min = 0});
   if (ramp.end < ramp.start) block.fail("end_s", "must not be before start_s");
   return ramp;
 }

@@ -11,10 +11,11 @@ namespace indisim::controller::citation {
 
 template <int Size>
 Eigen::Matrix<double, Size, 1> read_fixed_vector(const config::ParamReader& block,
-                                                 std::string_view key,
+                                                 std::string_view key, std::string_view description,
                                                  const Eigen::Matrix<double, Size, 1>& fallback,
                                                  config::Spec spec = {}) {
-  const Eigen::VectorXd value = block.vector(key, Eigen::VectorXd(fallback), Size, spec);
+  const Eigen::VectorXd value =
+      block.vector(key, description, Eigen::VectorXd(fallback), Size, spec);
   return value;
 }
 

@@ -50,43 +50,68 @@ IndiAttitudeParams indi_plus_defaults() {
 IndiAttitudeParams load_indi_attitude_params(const config::ParamReader& block,
                                              const IndiAttitudeParams& defaults) {
   IndiAttitudeParams params;
-  params.G_hat_scale = read_fixed_vector<3>(block, "G_hat_scale", defaults.G_hat_scale,
-                                            {.min = 0, .min_open = true});
+  params.G_hat_scale = read_fixed_vector<3>(
+      block, "G_hat_scale",
+      "scale of the on-board control effectiveness G per axis p q r (scalar: all), dimensionless",
+      defaults.G_hat_scale, {.min = 0, .min_open = true});
   params.altitude =
-      block.real("altitude_m", defaults.altitude, {.unit = "m", .min = 0, .max = 11000});
+      block.real("altitude_m", "density altitude of the effectiveness G of seed 000 eq. (18), m",
+                 defaults.altitude, {.unit = "m", .min = 0, .max = 11000});
   params.use_measured_altitude =
-      block.flag("use_measured_altitude", defaults.use_measured_altitude);
-  params.min_airspeed = block.real("min_airspeed_m_s", defaults.min_airspeed,
-                                   {.unit = "m/s", .min = 0, .min_open = true});
+      block.flag("use_measured_altitude",
+                 "the density of eq. (18) from the measured altitude −Z instead of altitude_m",
+                 defaults.use_measured_altitude);
+  params.min_airspeed =
+      block.real("min_airspeed_m_s", "floor on the measured V in eq. (18) (G grows with V²), m/s",
+                 defaults.min_airspeed, {.unit = "m/s", .min = 0, .min_open = true});
 
   const config::ParamReader outer = block.child("outer");
-  params.outer_K_P = read_fixed_vector<2>(outer, "K_P", defaults.outer_K_P, {.unit = "1/s"});
-  params.ny_sign = outer.real("n_y_sign", defaults.ny_sign, {.min = -1, .max = 1});
+  params.outer_K_P = read_fixed_vector<2>(
+      outer, "K_P", "outer-loop gain K_P_out on phi theta (seed 000 Table 1), 1/s",
+      defaults.outer_K_P, {.unit = "1/s"});
+  params.ny_sign = outer.real(
+      "n_y_sign",
+      "sign (+1 or −1) with which the measured n_y enters the yaw-rate command of eq. (23)",
+      defaults.ny_sign, {.min = -1, .max = 1});
   if (params.ny_sign != 1 && params.ny_sign != -1) outer.fail("n_y_sign", "must be 1 or -1");
 
   const config::ParamReader inner = block.child("inner");
-  params.inner.proportional =
-      read_fixed_vector<3>(inner, "K_P", defaults.inner.proportional, {.unit = "1/s"});
-  params.inner.integral =
-      read_fixed_vector<3>(inner, "K_I", defaults.inner.integral, {.unit = "1/s^2"});
+  params.inner.proportional = read_fixed_vector<3>(
+      inner, "K_P",
+      "proportional gain of the inner linear controller LC on p q r (Table 1, K_P_in), 1/s",
+      defaults.inner.proportional, {.unit = "1/s"});
+  params.inner.integral = read_fixed_vector<3>(
+      inner, "K_I", "integral gain of the inner linear controller LC on p q r, 1/s^2",
+      defaults.inner.integral, {.unit = "1/s^2"});
 
   const config::ParamReader pch = block.child("pch");
-  params.pch_enabled = pch.flag("enabled", defaults.pch_enabled);
-  params.pch_K_P = read_fixed_vector<3>(pch, "K_P", defaults.pch_K_P, {.unit = "1/s"});
-  params.pch_K_I = read_fixed_vector<3>(pch, "K_I", defaults.pch_K_I, {.unit = "1/s^2"});
+  params.pch_enabled =
+      pch.flag("enabled", "pseudo-control hedging with the reference model of eqs. (25)-(28)",
+               defaults.pch_enabled);
+  params.pch_K_P = read_fixed_vector<3>(
+      pch, "K_P", "proportional gain of the PCH reference model on p q r (Table 1, K_P_rm), 1/s",
+      defaults.pch_K_P, {.unit = "1/s"});
+  params.pch_K_I = read_fixed_vector<3>(
+      pch, "K_I", "integral gain of the PCH reference model on p q r (Table 1, K_I_rm), 1/s^2",
+      defaults.pch_K_I, {.unit = "1/s^2"});
 
   params.filter = load_low_pass_params(block.child("filter"), defaults.filter);
 
   const config::ParamReader sync = block.child("sync");
-  params.sync_mode = parse_sync_mode(
-      sync.text("mode", sync_mode_name(defaults.sync_mode), {"none", "fixed", "asdf"}));
+  params.sync_mode =
+      parse_sync_mode(sync.text("mode",
+                                "delay synchronisation of rates and actuator feedback (section "
+                                "V.C): none, fixed lag or ASDF estimate (eqs. (30)-(31))",
+                                sync_mode_name(defaults.sync_mode), {"none", "fixed", "asdf"}));
   params.max_lag_samples = static_cast<int>(sync.integer(
-      "max_lag_samples", defaults.max_lag_samples, {.unit = "periods", .min = 0, .max = 1000}));
-  params.rate_lag_samples =
-      static_cast<int>(sync.integer("rate_lag_samples", defaults.rate_lag_samples,
-                                    {.unit = "periods",
-                                     .min = -static_cast<double>(params.max_lag_samples),
-                                     .max = static_cast<double>(params.max_lag_samples)}));
+      "max_lag_samples", "largest lag synchronised or searched by ASDF, control periods",
+      defaults.max_lag_samples, {.unit = "periods", .min = 0, .max = 1000}));
+  params.rate_lag_samples = static_cast<int>(sync.integer(
+      "rate_lag_samples", "control periods the rates lag the actuator feedback (sync.mode fixed)",
+      defaults.rate_lag_samples,
+      {.unit = "periods",
+       .min = -static_cast<double>(params.max_lag_samples),
+       .max = static_cast<double>(params.max_lag_samples)}));
   return params;
 }
 

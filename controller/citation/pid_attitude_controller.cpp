@@ -19,15 +19,22 @@ PidAttitudeParams load_pid_params(const config::ParamReader& controller_block) {
   const PidAttitudeParams defaults;
   PidAttitudeParams params;
   const config::ParamReader inner = controller_block.child("inner");
-  params.inner.proportional = read_fixed_vector<3>(inner, "K_P", defaults.inner.proportional,
-                                                   {.unit = "s (rad per rad/s)"});
-  params.inner.integral =
-      read_fixed_vector<3>(inner, "K_I", defaults.inner.integral, {.unit = "1 (rad per rad)"});
+  params.inner.proportional = read_fixed_vector<3>(
+      inner, "K_P",
+      "inner PI proportional gain on the rate errors p q r (seed 000 Table 1), s (rad per rad/s)",
+      defaults.inner.proportional, {.unit = "s (rad per rad/s)"});
+  params.inner.integral = read_fixed_vector<3>(
+      inner, "K_I", "inner PI integral gain on the rate errors p q r (Table 1), rad per rad",
+      defaults.inner.integral, {.unit = "1 (rad per rad)"});
   const config::ParamReader outer = controller_block.child("outer");
-  params.outer.proportional = read_fixed_vector<3>(outer, "K_P", defaults.outer.proportional,
-                                                   {.unit = "1/s (phi, theta); rad/s/g (n_y)"});
-  params.outer.derivative = read_fixed_vector<3>(outer, "K_D", defaults.outer.derivative,
-                                                 {.unit = "1 (phi, theta); rad/g (n_y)"});
+  params.outer.proportional = read_fixed_vector<3>(
+      outer, "K_P",
+      "outer PD proportional gain on phi theta n_y (Table 1), 1/s; rad/s per g for n_y",
+      defaults.outer.proportional, {.unit = "1/s (phi, theta); rad/s/g (n_y)"});
+  params.outer.derivative = read_fixed_vector<3>(
+      outer, "K_D",
+      "outer PD derivative gain on phi theta n_y (Table 1), dimensionless; rad per g for n_y",
+      defaults.outer.derivative, {.unit = "1 (phi, theta); rad/g (n_y)"});
   return params;
 }
 

@@ -23,17 +23,24 @@ double period_in_seconds(const ControllerContext& context) {
 PitchRateIndiParams load_pitch_rate_indi_params(const config::ParamReader& block) {
   const PitchRateIndiParams defaults;
   PitchRateIndiParams params;
-  params.K_p = block.real("K_p", defaults.K_p, {.unit = "1/s", .min = 0, .min_open = true});
-  params.G_hat_scale = read_fixed_vector<3>(block, "G_hat_scale", defaults.G_hat_scale,
-                                            {.min = 0, .min_open = true});
+  params.K_p =
+      block.real("K_p", "pitch-rate gain K_p of ν = K_p (q_ref − q) (seed 003 section V), 1/s",
+                 defaults.K_p, {.unit = "1/s", .min = 0, .min_open = true});
+  params.G_hat_scale =
+      read_fixed_vector<3>(block, "G_hat_scale",
+                           "scale of the on-board effectiveness per axis p q r (only q is used; "
+                           "seed 003's λ_2 with the ramp), dimensionless",
+                           defaults.G_hat_scale, {.min = 0, .min_open = true});
   params.G_hat_scale_ramp = load_scale_ramp(block);
   params.altitude =
-      block.real("altitude_m", defaults.altitude, {.unit = "m", .min = 0, .max = 11000});
-  params.min_airspeed = block.real("min_airspeed_m_s", defaults.min_airspeed,
-                                   {.unit = "m/s", .min = 0, .min_open = true});
-  params.feedback_delay_samples =
-      static_cast<int>(block.integer("feedback_delay_samples", defaults.feedback_delay_samples,
-                                     {.unit = "periods", .min = 0, .max = 100000}));
+      block.real("altitude_m", "density altitude of the effectiveness of seed 000 eq. (18), m",
+                 defaults.altitude, {.unit = "m", .min = 0, .max = 11000});
+  params.min_airspeed =
+      block.real("min_airspeed_m_s", "floor on the measured V in eq. (18), m/s",
+                 defaults.min_airspeed, {.unit = "m/s", .min = 0, .min_open = true});
+  params.feedback_delay_samples = static_cast<int>(block.integer(
+      "feedback_delay_samples", "control periods by which u_0 and q̇_0 lag the latest samples",
+      defaults.feedback_delay_samples, {.unit = "periods", .min = 0, .max = 100000}));
   return params;
 }
 

@@ -22,18 +22,29 @@ constexpr const char* kType = "indi_ca";
 /// Reads one command filter; `scale` converts the file's rate unit (deg/s for angles) to SI.
 CommandFilterParams load_filter(const ParamReader& block, const CommandFilterParams& defaults,
                                 const char* rate_key, const char* rate_unit, double scale) {
+  // The block's name is the command's ("theta").
+  const std::string command = block.path().substr(block.path().rfind('.') + 1);
   CommandFilterParams filter;
-  filter.natural_frequency =
-      block.real("natural_frequency_rad_s", defaults.natural_frequency, config::positive("rad/s"));
-  filter.damping_ratio = block.real("damping_ratio", defaults.damping_ratio, config::positive(""));
+  filter.natural_frequency = block.real("natural_frequency_rad_s",
+                                        "natural frequency of the second-order filter of the " +
+                                            command + " command (Table 5), rad/s",
+                                        defaults.natural_frequency, config::positive("rad/s"));
+  filter.damping_ratio = block.real(
+      "damping_ratio",
+      "damping ratio of the second-order filter of the " + command + " command, dimensionless",
+      defaults.damping_ratio, config::positive(""));
   filter.rate_limit =
-      block.real(rate_key, defaults.rate_limit / scale, config::positive(rate_unit)) * scale;
+      block.real(rate_key,
+                 "rate limit of the " + command + " command (Table 5), " + std::string(rate_unit),
+                 defaults.rate_limit / scale, config::positive(rate_unit)) *
+      scale;
   return filter;
 }
 
-SpeedBand load_band(const ParamReader& block, std::string_view key, const SpeedBand& defaults) {
-  const Eigen::VectorXd band =
-      block.vector(key, Eigen::Vector2d(defaults.low, defaults.high), 2, Spec{"m/s", 0});
+SpeedBand load_band(const ParamReader& block, std::string_view key, std::string_view description,
+                    const SpeedBand& defaults) {
+  const Eigen::VectorXd band = block.vector(
+      key, description, Eigen::Vector2d(defaults.low, defaults.high), 2, Spec{"m/s", 0});
   if (band[1] <= band[0]) block.fail(key, "the second speed must be above the first");
   return {band[0], band[1]};
 }
@@ -94,41 +105,67 @@ CommandGeneratorParams EvtolIndiParams::default_command_generator_params() {
 //     fpa_blend_m_s: [low, high], turn_blend_m_s: [low, high]}
 EvtolIndiParams load_evtol_indi_params(const config::ParamReader& block) {
   EvtolIndiParams params;
-  params.allocation = block.text("allocation", "wls", {"wls", "pseudo_inverse"}) == "wls"
+  params.allocation = block.text("allocation",
+                                 "control allocation (seed 004 section 3.3): weighted least "
+                                 "squares by active set (eq. (20)) or the pseudo-inverse",
+                                 "wls", {"wls", "pseudo_inverse"}) == "wls"
                           ? AllocationMethod::wls
                           : AllocationMethod::pseudo_inverse;
-  params.actuator_feedback =
-      block.text("actuator_feedback", "model", {"model", "measured"}) == "measured"
-          ? ActuatorFeedback::measured
-          : ActuatorFeedback::model;
+  params.actuator_feedback = block.text("actuator_feedback",
+                                        "the actuator state U_act of the INDI increment: the "
+                                        "controller's actuator model or the measured actuators",
+                                        "model", {"model", "measured"}) == "measured"
+                                 ? ActuatorFeedback::measured
+                                 : ActuatorFeedback::model;
   const ParamReader wls = block.child("wls");
-  params.wls.W_v = wls.vector("W_v", params.wls.W_v, 5, config::positive(""));
-  params.wls.W_u = wls.vector("W_u", params.wls.W_u, 8, config::positive(""));
-  params.wls.gamma = wls.real("gamma", params.wls.gamma, config::positive(""));
+  params.wls.W_v = wls.vector("W_v",
+                              "weights W_v of the virtual controls [L M N Fz Fx] in eq. (20) (5 "
+                              "values, or one for all), dimensionless",
+                              params.wls.W_v, 5, config::positive(""));
+  params.wls.W_u = wls.vector(
+      "W_u", "weights W_u of the 8 actuators in eq. (20) (or one for all), dimensionless",
+      params.wls.W_u, 8, config::positive(""));
+  params.wls.gamma = wls.real("gamma", "weight γ of the actuator term of eq. (20), dimensionless",
+                              params.wls.gamma, config::positive(""));
   params.wls.max_iterations = static_cast<int>(
-      wls.integer("max_iterations", params.wls.max_iterations, Spec{"", 1, 10000}));
+      wls.integer("max_iterations", "most active-set iterations of the allocation per step",
+                  params.wls.max_iterations, Spec{"", 1, 10000}));
   params.filter = load_low_pass_params(block.child("filter"), params.filter);
 
   const ParamReader gains = block.child("gains");
   EvtolIndiGains& g = params.gains;
   const Spec per_s2 = Spec{"1/s^2", 0};
   const Spec per_s = Spec{"1/s", 0};
-  g.K_phi = gains.real("K_phi", g.K_phi, per_s2);
-  g.K_phi_dot = gains.real("K_phi_dot", g.K_phi_dot, per_s);
-  g.K_theta = gains.real("K_theta", g.K_theta, per_s2);
-  g.K_theta_dot = gains.real("K_theta_dot", g.K_theta_dot, per_s);
-  g.K_psi = gains.real("K_psi", g.K_psi, per_s2);
-  g.K_psi_dot = gains.real("K_psi_dot", g.K_psi_dot, per_s);
-  g.K_w = gains.real("K_w", g.K_w, per_s);
-  g.K_w_dot = gains.real("K_w_dot", g.K_w_dot, Spec{"", 0});
-  g.K_u = gains.real("K_u", g.K_u, per_s);
-  g.K_u_dot = gains.real("K_u_dot", g.K_u_dot, Spec{"", 0});
+  g.K_phi = gains.real("K_phi", "roll-angle gain K_φ (seed 004 Table 5), 1/s^2", g.K_phi, per_s2);
+  g.K_phi_dot = gains.real("K_phi_dot", "roll-rate gain K_φ̇ (Table 5), 1/s", g.K_phi_dot, per_s);
+  g.K_theta = gains.real("K_theta", "pitch-angle gain K_θ (Table 5), 1/s^2", g.K_theta, per_s2);
+  g.K_theta_dot =
+      gains.real("K_theta_dot", "pitch-rate gain K_θ̇ (Table 5), 1/s", g.K_theta_dot, per_s);
+  g.K_psi = gains.real("K_psi", "heading gain K_ψ (Table 5), 1/s^2", g.K_psi, per_s2);
+  g.K_psi_dot = gains.real("K_psi_dot", "yaw-rate gain K_ψ̇ (Table 5), 1/s", g.K_psi_dot, per_s);
+  g.K_w = gains.real("K_w", "body vertical-speed gain K_w (Table 5), 1/s", g.K_w, per_s);
+  g.K_w_dot = gains.real("K_w_dot", "body vertical-acceleration gain K_ẇ (Table 5), dimensionless",
+                         g.K_w_dot, Spec{"", 0});
+  g.K_u = gains.real("K_u", "body forward-speed gain K_u (Table 5), 1/s", g.K_u, per_s);
+  g.K_u_dot = gains.real("K_u_dot", "body forward-acceleration gain K_u̇ (Table 5), dimensionless",
+                         g.K_u_dot, Spec{"", 0});
   CommandGeneratorParams& c = params.commands;
-  c.K_h = gains.real("K_h", c.K_h, per_s);
-  c.K_h_dot = gains.real("K_h_dot", c.K_h_dot, Spec{"", 0});
-  c.K_v = gains.real("K_v_deg_per_m_s", c.K_v / kDegree, Spec{"deg/(m/s)", 0}) * kDegree;
+  c.K_h = gains.real("K_h", "altitude gain K_h of the hover navigation, eq. (19) (Table 5), 1/s",
+                     c.K_h, per_s);
+  c.K_h_dot =
+      gains.real("K_h_dot", "climb-rate gain K_ḣ of the hover navigation (Table 5), dimensionless",
+                 c.K_h_dot, Spec{"", 0});
+  c.K_v = gains.real(
+              "K_v_deg_per_m_s",
+              "lateral-speed gain K_v of the hover roll navigation, eq. (19) (Table 5), deg/(m/s)",
+              c.K_v / kDegree, Spec{"deg/(m/s)", 0}) *
+          kDegree;
   c.K_v_dot =
-      gains.real("K_v_dot_deg_per_m_s2", c.K_v_dot / kDegree, Spec{"deg/(m/s^2)", 0}) * kDegree;
+      gains.real(
+          "K_v_dot_deg_per_m_s2",
+          "lateral-acceleration gain K_v̇ of the hover roll navigation (Table 5), deg/(m/s^2)",
+          c.K_v_dot / kDegree, Spec{"deg/(m/s^2)", 0}) *
+      kDegree;
 
   const ParamReader commands = block.child("commands");
   c.h = load_filter(commands.child("h"), c.h, "rate_limit_m_s", "m/s", 1.0);
@@ -141,11 +178,24 @@ EvtolIndiParams load_evtol_indi_params(const config::ParamReader& block) {
   c.alpha = load_filter(commands.child("alpha"), c.alpha, "rate_limit_deg_s", "deg/s", kDegree);
   c.gamma = load_filter(commands.child("gamma"), c.gamma, "rate_limit_deg_s", "deg/s", kDegree);
   c.phi_nav_max =
-      commands.real("phi_nav_max_deg", c.phi_nav_max / kDegree, Spec{"deg", 0, 90}) * kDegree;
-  c.w_nav_max = commands.real("w_nav_max_m_s", c.w_nav_max, config::positive("m/s"));
-  c.roll_nav_fade = load_band(commands, "roll_nav_fade_m_s", c.roll_nav_fade);
-  c.fpa_blend = load_band(commands, "fpa_blend_m_s", c.fpa_blend);
-  c.turn_blend = load_band(commands, "turn_blend_m_s", c.turn_blend);
+      commands.real("phi_nav_max_deg", "largest roll command of the hover navigation, deg",
+                    c.phi_nav_max / kDegree, Spec{"deg", 0, 90}) *
+      kDegree;
+  c.w_nav_max =
+      commands.real("w_nav_max_m_s", "largest vertical-speed command of the hover navigation, m/s",
+                    c.w_nav_max, config::positive("m/s"));
+  c.roll_nav_fade =
+      load_band(commands, "roll_nav_fade_m_s",
+                "ground-speed band [low, high] over which the hover roll navigation fades out, m/s",
+                c.roll_nav_fade);
+  c.fpa_blend = load_band(commands, "fpa_blend_m_s",
+                          "airspeed band [low, high] over which the flight-path commands replace "
+                          "the altitude hold, m/s",
+                          c.fpa_blend);
+  c.turn_blend = load_band(
+      commands, "turn_blend_m_s",
+      "airspeed band [low, high] over which the coordinated-turn heading rate fades in, m/s",
+      c.turn_blend);
   return params;
 }
 

@@ -23,15 +23,27 @@ std::vector<std::size_t> state_indices(const SignalLayout& measured) {
 
 LinearIndiParams load_linear_indi_params(const config::ParamReader& block) {
   LinearIndiParams p;
-  p.K_x = block.matrix("K_x", p.K_x, -1, -1, config::Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
-  p.G_hat = block.matrix("G_hat", p.G_hat, -1, -1, config::Spec{.min = -1e9, .max = 1e9});
+  p.K_x = block.matrix(
+      "K_x",
+      "outer-loop gain K_x of ν = K_x (x_ref − x), scalar or n_x x n_x (seed 000 eq. (15)), 1/s",
+      p.K_x, -1, -1, config::Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
+  p.G_hat = block.matrix(
+      "G_hat",
+      "the controller's own control-effectiveness estimate Ĝ, n_x x n_u (seed 000 eq. (11)), 1/s",
+      p.G_hat, -1, -1, config::Spec{.min = -1e9, .max = 1e9});
   if (p.G_hat.size() == 1 && std::fabs(p.G_hat(0, 0)) < 1e-4) {
     block.fail("G_hat", "magnitude must be at least 1e-4 (the controller inverts it)");
   }
-  p.G_hat_scale =
-      block.vector("G_hat_scale", p.G_hat_scale, -1, config::Spec{.min = -1e6, .max = 1e6});
-  p.actuator_unit_delay = block.flag("actuator_unit_delay", false);
-  p.derivative_unit_delay = block.flag("derivative_unit_delay", false);
+  p.G_hat_scale = block.vector("G_hat_scale",
+                               "multiplies the rows of Ĝ, scalar or one per state (seed 003's λ; "
+                               "seed 000's γ is its inverse), dimensionless",
+                               p.G_hat_scale, -1, config::Spec{.min = -1e6, .max = 1e6});
+  p.actuator_unit_delay = block.flag(
+      "actuator_unit_delay",
+      "u_0 = u(t_k−1) instead of u(t_k): the dashed unit delay of seed 000 Fig. 1", false);
+  p.derivative_unit_delay = block.flag(
+      "derivative_unit_delay",
+      "ẋ_0 = (x(t_k−1) − x(t_k−2))/T instead of (x(t_k) − x(t_k−1))/T (seed 000 Fig. 3)", false);
   return p;
 }
 

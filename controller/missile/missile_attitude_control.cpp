@@ -6,8 +6,13 @@ namespace indisim::controller::missile {
 
 PitchAttitudeParams load_pitch_attitude_params(const config::ParamReader& controller_block) {
   PitchAttitudeParams p;
-  p.k_P = controller_block.real("k_P", p.k_P, {.unit = "1/s2", .min = 0, .min_open = true});
-  p.k_D = controller_block.real("k_D", p.k_D, {.unit = "1/s", .min = 0, .min_open = true});
+  p.k_P = controller_block.real(
+      "k_P",
+      "proportional gain k_P of the error dynamics e'' + k_D e' + k_P e = 0 (seed 002), 1/s^2",
+      p.k_P, {.unit = "1/s2", .min = 0, .min_open = true});
+  p.k_D = controller_block.real(
+      "k_D", "derivative gain k_D of the error dynamics e'' + k_D e' + k_P e = 0 (seed 002), 1/s",
+      p.k_D, {.unit = "1/s", .min = 0, .min_open = true});
   p.effector = load_effector_estimate(controller_block);
   p.u_previous = load_previous_input_source(controller_block);
   return p;

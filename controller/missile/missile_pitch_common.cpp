@@ -14,14 +14,16 @@ std::size_t resolve(const SignalLayout& layout, std::string_view name, const cha
 }  // namespace
 
 PreviousInputSource load_previous_input_source(const config::ParamReader& controller_block) {
-  const std::string source =
-      controller_block.text("u_previous", "measured", {"measured", "command"});
+  const std::string source = controller_block.text(
+      "u_previous", "the previous input u(k−1): the measured fin position or the previous command",
+      "measured", {"measured", "command"});
   return source == "command" ? PreviousInputSource::command : PreviousInputSource::measured;
 }
 
 std::optional<double> load_optional_gain(const config::ParamReader& block, std::string_view key,
-                                         const char* unit, const std::string& derivation) {
-  const double value = block.real(key, std::nan(""), {.unit = unit});
+                                         std::string_view description, const char* unit,
+                                         const std::string& derivation) {
+  const double value = block.real(key, description, std::nan(""), {.unit = unit});
   if (!block.has(key)) {
     if (block.context().catalog != nullptr) {
       for (auto& info : *block.context().catalog) {
@@ -36,10 +38,14 @@ std::optional<double> load_optional_gain(const config::ParamReader& block, std::
 
 EffectorEstimate load_effector_estimate(const config::ParamReader& controller_block) {
   EffectorEstimate estimate;
-  estimate.G_hat = load_optional_gain(controller_block, "G_hat", "1/s2",
-                                      "C2*b_m of the plant block (seed 002 eq. (32b))");
-  estimate.G_hat_scale = controller_block.real("G_hat_scale", estimate.G_hat_scale,
-                                               {.unit = "-", .min = 0, .min_open = true});
+  estimate.G_hat = load_optional_gain(
+      controller_block, "G_hat",
+      "the on-board fin effectiveness estimate ĝ2 = C2·b_m of seed 002 eq. (32b), 1/s^2", "1/s2",
+      "C2*b_m of the plant block (seed 002 eq. (32b))");
+  estimate.G_hat_scale = controller_block.real(
+      "G_hat_scale",
+      "multiplies ĝ2 into ḡ, the k_G of seed 002 eq. (38) (effectiveness mismatch), dimensionless",
+      estimate.G_hat_scale, {.unit = "-", .min = 0, .min_open = true});
   return estimate;
 }
 

@@ -47,7 +47,8 @@ EffectorEstimate load_effector_estimate(const config::ParamReader& controller_bl
 /// An optional non-zero gain whose default is derived at construction (from the on-board model and
 /// the control period); `derivation` is what `indisim keys` shows as its default.
 std::optional<double> load_optional_gain(const config::ParamReader& block, std::string_view key,
-                                         const char* unit, const std::string& derivation);
+                                         std::string_view description, const char* unit,
+                                         const std::string& derivation);
 
 /// The check against the run of every type with an effector estimate: without G_hat the on-board
 /// model must be there, a missile plant block (throws KeyError naming G_hat).

@@ -6,7 +6,8 @@ namespace indisim::controller::missile {
 
 IndiRateParams load_indi_rate_params(const config::ParamReader& controller_block) {
   IndiRateParams p;
-  p.k_P = controller_block.real("k_P", p.k_P, {.unit = "rad/s", .min = 0, .min_open = true});
+  p.k_P = controller_block.real("k_P", "pitch-rate loop gain k_P2 of seed 002 eq. (35), rad/s",
+                                p.k_P, {.unit = "rad/s", .min = 0, .min_open = true});
   p.effector = load_effector_estimate(controller_block);
   p.u_previous = load_previous_input_source(controller_block);
   return p;
@@ -14,12 +15,15 @@ IndiRateParams load_indi_rate_params(const config::ParamReader& controller_block
 
 PiIncrementalParams load_pi_incremental_params(const config::ParamReader& controller_block) {
   PiIncrementalParams p;
-  p.K = load_optional_gain(controller_block, "K", "rad/(rad/s)",
-                           "(G_hat_scale*G_hat*t_s)^-1 (seed 002 eq. (44))");
+  p.K = load_optional_gain(controller_block, "K",
+                           "gain K of the incremental PI, seed 002 eq. (43), rad/(rad/s)",
+                           "rad/(rad/s)", "(G_hat_scale*G_hat*t_s)^-1 (seed 002 eq. (44))");
   if (p.K && (controller_block.has("G_hat") || controller_block.has("G_hat_scale"))) {
     controller_block.fail("K", "give either K or G_hat/G_hat_scale (eq. (44) derives K from them)");
   }
-  p.T_I_s = controller_block.real("T_I_s", p.T_I_s, {.unit = "s", .min = 0, .min_open = true});
+  p.T_I_s = controller_block.real("T_I_s",
+                                  "integral time T_I of the incremental PI, eq. (44) (1/k_P2), s",
+                                  p.T_I_s, {.unit = "s", .min = 0, .min_open = true});
   p.effector = load_effector_estimate(controller_block);
   p.u_previous = load_previous_input_source(controller_block);
   return p;

@@ -47,7 +47,10 @@ class ControllerComponent : public dds::ComponentBase<ControllerNode> {
     const auto [block_node, path] = block_of(facts, file);
     config::LoadContext context;
     const config::ParamReader block(block_node, path, context);
-    if (own_file && block.duration("period_s", facts.period) != facts.period) {
+    if (own_file &&
+        block.duration("period_s",
+                       "control period T of the joined controller (must equal the run's), s",
+                       facts.period) != facts.period) {
       block.fail("period_s", "a joined controller runs at the run's control period");
     }
     run.plant_block = YAML::Load(facts.block("plant").yaml);

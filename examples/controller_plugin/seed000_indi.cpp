@@ -46,14 +46,25 @@ struct Params {
 // reads is an error naming its path, so a typo never passes silently.
 Params load(const ParamReader& block) {
   Params p;
-  p.K_x = block.real("K_x", p.K_x, Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
-  p.G_hat = block.real("G_hat", p.G_hat, Spec{.unit = "1/s", .min = -1e9, .max = 1e9});
-  p.G_hat_scale = block.real("G_hat_scale", p.G_hat_scale, Spec{.min = -1e6, .max = 1e6});
+  p.K_x = block.real("K_x", "outer-loop gain K_x of ν = K_x (x_ref − x) (seed 000 eq. (15)), 1/s",
+                     p.K_x, Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
+  p.G_hat = block.real(
+      "G_hat", "the controller's own control-effectiveness estimate Ĝ (seed 000 eq. (11)), 1/s",
+      p.G_hat, Spec{.unit = "1/s", .min = -1e9, .max = 1e9});
+  p.G_hat_scale = block.real(
+      "G_hat_scale", "multiplies Ĝ (seed 003's λ; seed 000's γ is its inverse), dimensionless",
+      p.G_hat_scale, Spec{.min = -1e6, .max = 1e6});
   if (std::fabs(p.G_hat * p.G_hat_scale) < 1e-4) {
     block.fail("G_hat", "G_hat * G_hat_scale must be at least 1e-4 in magnitude (it is inverted)");
   }
-  p.actuator_unit_delay = block.flag("actuator_unit_delay", p.actuator_unit_delay);
-  p.derivative_unit_delay = block.flag("derivative_unit_delay", p.derivative_unit_delay);
+  p.actuator_unit_delay =
+      block.flag("actuator_unit_delay",
+                 "u_0 = u(t_k−1) instead of u(t_k): the dashed unit delay of seed 000 Fig. 1",
+                 p.actuator_unit_delay);
+  p.derivative_unit_delay =
+      block.flag("derivative_unit_delay",
+                 "ẋ_0 = (x(t_k−1) − x(t_k−2))/T instead of (x(t_k) − x(t_k−1))/T (seed 000 Fig. 3)",
+                 p.derivative_unit_delay);
   return p;
 }
 

@@ -93,33 +93,51 @@ IndiLoopParams load_indi_loop_params(const config::ParamReader& root) {
   const config::ParamReader actuator = plant.child("actuator");
   const config::ParamReader controller = root.child("controller");
   const config::Spec gain_spec{.min = -1e6, .max = 1e6};
-  p.F = plant.matrix("F", p.F, -1, -1, config::Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
+  p.F = plant.matrix("F", "state matrix F of ẋ = F x + G u (seed 000 eq. (1)), 1/s", p.F, -1, -1,
+                     config::Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
   if (p.F.rows() != p.F.cols()) plant.fail("F", "must be square");
   const int n = p.states();
-  p.G = plant.matrix("G", Eigen::MatrixXd::Identity(n, n), n, n, gain_spec);
+  p.G = plant.matrix("G", "control effectiveness matrix G, n x n (seed 000 eq. (1)), 1/s",
+                     Eigen::MatrixXd::Identity(n, n), n, n, gain_spec);
   if (p.G.fullPivLu().rank() < n) plant.fail("G", "must be invertible for INDI");
-  p.actuator = actuator.text("model", "first_order", {"first_order", "ideal"}) == "ideal"
+  p.actuator = actuator.text("model", "actuator model: first-order lag or ideal", "first_order",
+                             {"first_order", "ideal"}) == "ideal"
                    ? ActuatorModel::ideal
                    : ActuatorModel::first_order;
-  p.K_u = actuator.vector("K_u", Eigen::VectorXd::Constant(n, 13.0), n,
+  p.K_u = actuator.vector("K_u", "actuator bandwidth K_u per actuator, 1/s",
+                          Eigen::VectorXd::Constant(n, 13.0), n,
                           config::Spec{.unit = "1/s", .min = 0.0, .max = 1e6, .min_open = true});
-  p.K_x = controller.vector("K_x", Eigen::VectorXd::Constant(n, 7.0), n,
+  p.K_x = controller.vector("K_x", "outer-loop gain K_x per state (seed 000 eq. (15)), 1/s",
+                            Eigen::VectorXd::Constant(n, 7.0), n,
                             config::Spec{.unit = "1/s", .min = -1e6, .max = 1e6});
-  p.G_hat = controller.matrix("G_hat", p.G, n, n, gain_spec);
+  p.G_hat = controller.matrix(
+      "G_hat", "the controller's effectiveness estimate Ĝ, n x n (seed 000 eq. (11)), 1/s", p.G, n,
+      n, gain_spec);
   if (p.G_hat.fullPivLu().rank() < n) controller.fail("G_hat", "must be invertible");
-  p.G_hat_scale = controller.vector("G_hat_scale", Eigen::VectorXd::Ones(n), n, gain_spec);
+  p.G_hat_scale =
+      controller.vector("G_hat_scale", "multiplies the rows of Ĝ (seed 003's λ), dimensionless",
+                        Eigen::VectorXd::Ones(n), n, gain_spec);
   if ((p.G_hat_scale.array() == 0.0).any()) controller.fail("G_hat_scale", "must be nonzero");
-  const Nanoseconds period = controller.duration(
-      "period_s", 10'000'000, config::Spec{.unit = "s", .min = 0.0, .max = 10.0, .min_open = true});
+  const Nanoseconds period =
+      controller.duration("period_s", "control period T, s", 10'000'000,
+                          config::Spec{.unit = "s", .min = 0.0, .max = 10.0, .min_open = true});
   if (period <= 0) controller.fail("period_s", "rounds to 0 ns");
   // The co-simulation runs on integer ns, so the analysis uses the same rounded period.
   p.period_s = static_cast<double>(period) * 1e-9;
-  p.actuator_unit_delay = controller.flag("actuator_unit_delay", false);
-  p.derivative_unit_delay = controller.flag("derivative_unit_delay", false);
+  p.actuator_unit_delay = controller.flag(
+      "actuator_unit_delay",
+      "u_0 = u(t_k−1) instead of u(t_k): the dashed unit delay of seed 000 Fig. 1", false);
+  p.derivative_unit_delay = controller.flag(
+      "derivative_unit_delay",
+      "ẋ_0 = (x(t_k−1) − x(t_k−2))/T instead of (x(t_k) − x(t_k−1))/T (seed 000 Fig. 3)", false);
   p.feedback_delay_samples = static_cast<int>(controller.integer(
-      "feedback_delay_samples", 0, config::Spec{.unit = "samples", .min = 0, .max = 100000}));
+      "feedback_delay_samples",
+      "samples by which both feedback signals u and ẋ are older still (seed 003)", 0,
+      config::Spec{.unit = "samples", .min = 0, .max = 100000}));
   p.exact_derivative =
-      controller.text("derivative", "difference", {"difference", "exact"}) == "exact";
+      controller.text("derivative",
+                      "the feedback derivative: backward difference, or exact ẋ = F x + G u",
+                      "difference", {"difference", "exact"}) == "exact";
   if (p.exact_derivative && p.actuator != ActuatorModel::first_order)
     controller.fail("derivative", "exact needs plant.actuator.model first_order");
   return p;

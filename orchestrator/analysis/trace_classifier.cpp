@@ -55,11 +55,17 @@ double envelope(const std::vector<std::vector<double>>& errors, std::size_t begi
 
 TraceClassifierParams load_trace_classifier_params(const config::ParamReader& reader) {
   TraceClassifierParams p;
-  p.window_fraction =
-      reader.real("window_fraction", p.window_fraction, {.min = 0.0, .max = 0.5, .min_open = true});
-  p.growth_ratio =
-      reader.real("growth_ratio", p.growth_ratio, {.min = 0.0, .max = 10.0, .min_open = true});
-  p.converged_floor = reader.real("converged_floor", p.converged_floor, {.min = 0.0, .max = 1.0});
+  p.window_fraction = reader.real(
+      "window_fraction", "fraction of the trace rows in each of the two comparison windows",
+      p.window_fraction, {.min = 0.0, .max = 0.5, .min_open = true});
+  p.growth_ratio = reader.real(
+      "growth_ratio",
+      "ratio E_last/E_previous of the error envelopes at or above which the run is unstable",
+      p.growth_ratio, {.min = 0.0, .max = 10.0, .min_open = true});
+  p.converged_floor =
+      reader.real("converged_floor",
+                  "error envelope at or below which the run has converged, in the signal's unit",
+                  p.converged_floor, {.min = 0.0, .max = 1.0});
   return p;
 }
 

@@ -204,14 +204,16 @@ BatchSpec parse_batch(const std::string& text, const fs::path& directory) {
   const config::ParamReader top(root, "", context);
   BatchSpec spec;
   spec.text = text;
-  const std::string base = top.text("base", "");
+  const std::string base =
+      top.text("base", "the base scenario file of every run, relative to the batch file", "");
   if (base.empty()) throw config::ConfigError("base", "missing: the base scenario file");
   spec.base =
       fs::weakly_canonical(fs::path(base).is_absolute() ? fs::path(base) : directory / base);
   if (!fs::is_regular_file(spec.base))
     throw config::ConfigError("base", "no such file: " + spec.base.string());
   spec.seed =
-      static_cast<std::uint64_t>(top.integer("seed", 1, config::Spec{.min = 0, .max = 9.0e15}));
+      static_cast<std::uint64_t>(top.integer("seed", "the batch seed: the run seeds follow from it",
+                                             1, config::Spec{.min = 0, .max = 9.0e15}));
 
   if (top.has("set")) {
     top.accept_subtree("set");
@@ -233,8 +235,9 @@ BatchSpec parse_batch(const std::string& text, const fs::path& directory) {
   }
   if (top.has("monte_carlo")) {
     const config::ParamReader mc = top.child("monte_carlo");
-    spec.samples =
-        static_cast<std::uint64_t>(mc.integer("samples", 1, config::Spec{.min = 1, .max = 1e9}));
+    spec.samples = static_cast<std::uint64_t>(mc.integer(
+        "samples", "Monte Carlo runs per sweep point (with no sweep: the number of runs)", 1,
+        config::Spec{.min = 1, .max = 1e9}));
     if (mc.has("vary")) {
       mc.accept_subtree("vary");
       for (const auto& entry : require_map(root["monte_carlo"]["vary"], "monte_carlo.vary")) {

@@ -1,5 +1,5 @@
-// `indisim keys SCENARIO.yaml [--set ...] [--json]`: every key with its type, unit, range, default
-// and current value.
+// `indisim keys SCENARIO.yaml [--set ...] [--json]`: every key with its type, unit, range, default,
+// current value and description.
 #include <cstdio>
 
 #include "orchestrator/cli/commands.hpp"
@@ -11,12 +11,13 @@ namespace indisim::cli {
 namespace {
 
 void print_table(const std::vector<config::KeyInfo>& catalog) {
-  std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", "key", "type", "unit", "range", "default",
-              "value");
+  // The description last: it is the longest column, and the others stay aligned before it.
+  std::printf("%-44s %-8s %-8s %-22s %-16s %-16s %s\n", "key", "type", "unit", "range", "default",
+              "value", "description");
   for (const auto& key : catalog) {
-    std::printf("%-44s %-8s %-8s %-22s %-16s %s\n", key.path.c_str(), key.type.c_str(),
+    std::printf("%-44s %-8s %-8s %-22s %-16s %-16s %s\n", key.path.c_str(), key.type.c_str(),
                 key.unit.c_str(), key.range.c_str(), key.default_value.c_str(),
-                key.current_value.c_str());
+                key.current_value.c_str(), key.description.c_str());
   }
 }
 
@@ -28,10 +29,11 @@ void print_json(const std::vector<config::KeyInfo>& catalog) {
     const auto& key = catalog[i];
     std::printf(
         "%s\n  {\"key\": %s, \"type\": %s, \"unit\": %s, \"range\": %s, \"default\": %s, "
-        "\"value\": %s}",
+        "\"value\": %s, \"description\": %s}",
         i ? "," : "", json_string(key.path).c_str(), json_string(key.type).c_str(),
         json_string(key.unit).c_str(), json_string(key.range).c_str(),
-        json_string(key.default_value).c_str(), json_string(key.current_value).c_str());
+        json_string(key.default_value).c_str(), json_string(key.current_value).c_str(),
+        json_string(key.description).c_str());
   }
   std::printf("\n]\n");
 }

@@ -144,19 +144,19 @@ TEST(BadConfig, ScenarioKeyUnusedBySelectedControllerTypeIsOnlyAWarning) {
   EXPECT_EQ(json_string_field(read_text(dir / "run" / "summary.json"), "status"), "completed");
 }
 
-// `indisim keys` lists plant.F of the demo with its unit and the scenario's value 2 (seed 000 F =
-// 2).
-TEST(Keys, ListsPlantFWithItsCurrentValue) {
+// `indisim keys` lists plant.F of the demo with its unit, the scenario's value 2 (seed 000 F = 2)
+// and, last, its description.
+TEST(Keys, ListsPlantFWithItsCurrentValueAndDescription) {
   TempDir dir;
   const auto run = run_indisim({"keys", scenario_path("linear_siso")}, dir.path(), 30);
   EXPECT_EQ(run.exit_code, 0) << run.standard_error;
-  const std::regex line("(^|\\n)plant\\.F +matrix +1/s .* 2\\s*(\\n|$)");
+  const std::regex line("(^|\\n)plant\\.F +matrix +1/s .* 2 +state matrix F [^\\n]*, 1/s(\\n|$)");
   EXPECT_TRUE(std::regex_search(run.standard_output, line)) << run.standard_output;
-  // The current value follows --set: the same listing with plant.F=5 shows 5 at the end of the
-  // line.
+  // The current value follows --set: the same listing with plant.F=5 shows 5 in the value column,
+  // before the description.
   const auto changed =
       run_indisim({"keys", scenario_path("linear_siso"), "--set", "plant.F=5"}, dir.path(), 30);
-  const std::regex changed_line("(^|\\n)plant\\.F +matrix +1/s .* 5\\s*(\\n|$)");
+  const std::regex changed_line("(^|\\n)plant\\.F +matrix +1/s .* 2 +5 +state matrix F ");
   EXPECT_TRUE(std::regex_search(changed.standard_output, changed_line)) << changed.standard_output;
 }
 

@@ -9,7 +9,9 @@ indisim_add_test(NAME trace_writer_test LABEL unit
   SOURCES trace_writer_test.cpp
   LIBS indisim_orchestrator)
 indisim_add_test(NAME orchestrator_node_test LABEL unit
-  SOURCES orchestrator_node_test.cpp
+  SOURCES
+    keys_catalog_test.cpp
+    orchestrator_node_test.cpp
   LIBS indisim_orchestrator)
 indisim_add_test(NAME run_watchdog_test LABEL unit
   SOURCES run_watchdog_test.cpp

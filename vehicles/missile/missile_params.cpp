@@ -16,25 +16,34 @@ constexpr double kTropopause_m = 11000;
 MissileParams load_missile_params(const config::ParamReader& plant_block) {
   MissileParams p;
   // Seed 002 section 4: the polynomials of eq. (31) hold for 1.8 <= M <= 2.6.
-  p.mach = plant_block.real("mach", p.mach, {.unit = "-", .min = 1.8, .max = 2.6});
-  p.altitude_m =
-      plant_block.real("altitude_m", p.altitude_m, {.unit = "m", .min = 0, .max = kTropopause_m});
+  p.mach = plant_block.real(
+      "mach",
+      "Mach number M of the constant flight condition (eq. (31) holds for 1.8 to 2.6, seed 002)",
+      p.mach, {.unit = "-", .min = 1.8, .max = 2.6});
+  p.altitude_m = plant_block.real("altitude_m",
+                                  "altitude of the constant flight condition (ISA troposphere), m",
+                                  p.altitude_m, {.unit = "m", .min = 0, .max = kTropopause_m});
   const config::Spec positive_mass{.unit = "kg", .min = 0, .min_open = true};
-  p.mass_kg = plant_block.real("mass_kg", p.mass_kg, positive_mass);
-  p.Iyy_kg_m2 =
-      plant_block.real("Iyy_kg_m2", p.Iyy_kg_m2, {.unit = "kg m2", .min = 0, .min_open = true});
-  p.S_m2 = plant_block.real("S_m2", p.S_m2, {.unit = "m2", .min = 0, .min_open = true});
-  p.d_m = plant_block.real("d_m", p.d_m, {.unit = "m", .min = 0, .min_open = true});
+  p.mass_kg = plant_block.real("mass_kg", "missile mass m, kg", p.mass_kg, positive_mass);
+  p.Iyy_kg_m2 = plant_block.real("Iyy_kg_m2", "pitch moment of inertia I_yy, kg m^2", p.Iyy_kg_m2,
+                                 {.unit = "kg m2", .min = 0, .min_open = true});
+  p.S_m2 = plant_block.real("S_m2", "aerodynamic reference area S, m^2", p.S_m2,
+                            {.unit = "m2", .min = 0, .min_open = true});
+  p.d_m = plant_block.real("d_m", "aerodynamic reference length d (diameter), m", p.d_m,
+                           {.unit = "m", .min = 0, .min_open = true});
   const config::ParamReader actuator = plant_block.child("actuator");
   p.actuator_gain =
-      actuator.real("gain", p.actuator_gain, {.unit = "-", .min = 0, .min_open = true});
-  p.actuator_time_constant_s = actuator.real("time_constant_s", p.actuator_time_constant_s,
-                                             {.unit = "s", .min = 0, .min_open = true});
+      actuator.real("gain", "fin actuator gain K_a of seed 002 eq. (5), dimensionless",
+                    p.actuator_gain, {.unit = "-", .min = 0, .min_open = true});
+  p.actuator_time_constant_s =
+      actuator.real("time_constant_s", "fin actuator time constant τ_a of seed 002 eq. (5), s",
+                    p.actuator_time_constant_s, {.unit = "s", .min = 0, .min_open = true});
   const config::ParamReader initial = plant_block.child("initial");
-  p.initial_alpha_rad =
-      initial.real("alpha_rad", p.initial_alpha_rad,
-                   {.unit = "rad", .min = -kAlphaValidity_rad, .max = kAlphaValidity_rad});
-  p.initial_theta_rad = initial.real("theta_rad", p.initial_theta_rad, {.unit = "rad"});
+  p.initial_alpha_rad = initial.real(
+      "alpha_rad", "initial angle of attack α: the run starts in the steady pull-up at this α, rad",
+      p.initial_alpha_rad, {.unit = "rad", .min = -kAlphaValidity_rad, .max = kAlphaValidity_rad});
+  p.initial_theta_rad =
+      initial.real("theta_rad", "initial pitch angle θ, rad", p.initial_theta_rad, {.unit = "rad"});
   return p;
 }
 

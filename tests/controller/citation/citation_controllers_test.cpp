@@ -398,8 +398,9 @@ std::pair<Params, Params> file_and_defaults(const std::string& type,
       YAML::LoadFile(std::string(INDISIM_CONFIG_DIR) + "/controllers/citation_" + type + ".yaml");
   config::LoadContext file_load;
   const config::ParamReader block(root["controller"], "controller", file_load);
-  EXPECT_EQ(block.text("type", ""), type);
-  block.duration("period_s", 0);  // the scenario's control period, read by the scenario loader
+  EXPECT_EQ(block.text("type", "controller type", ""), type);
+  block.duration("period_s", "control period, s",
+                 0);  // the scenario's control period, read by the scenario loader
   const Params from_file = load(block);
   EXPECT_NO_THROW(file_load.check_unused(root)) << type;
   config::LoadContext defaults_load;

@@ -101,7 +101,7 @@ TEST(CitationParams, VehicleFilesMatchTheBuiltInSets) {
     config::LoadContext context;
     const config::ParamReader plant(root["plant"], "plant", context);
     const CitationParams from_file = load_citation_params(plant);
-    plant.text("model", "");  // read by the plant runner
+    plant.text("model", "plant model", "");  // read by the plant runner
     EXPECT_NO_THROW(context.check_unused(root));
     EXPECT_EQ(from_file.aero_set, name);
     const CitationParams built_in =

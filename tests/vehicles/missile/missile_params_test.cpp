@@ -104,7 +104,7 @@ TEST(MissileParams, VehicleFileHoldsModelsMdAirframe) {
   config::LoadContext context;
   const config::ParamReader plant(file["plant"], "plant", context);
   const MissileParams params = load_missile_params(plant);
-  EXPECT_EQ(plant.text("model", ""), "missile");
+  EXPECT_EQ(plant.text("model", "plant model", ""), "missile");
   EXPECT_EQ(params.mass_kg, 204.02);
   EXPECT_EQ(params.Iyy_kg_m2, 247.44);
   EXPECT_EQ(params.S_m2, 0.0409);
