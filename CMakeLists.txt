@@ -16,6 +16,20 @@ add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# The fuzzing build (scripts/fuzz, docs/reliability.md "Malformed input"): clang with every
+# library instrumented for libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer, in a build
+# directory of its own; only the fuzz targets of tests/fuzz/ and what they link are built there.
+option(INDISIM_FUZZ "Instrument for libFuzzer, ASan and UBSan and add the fuzz targets (clang)" OFF)
+if(INDISIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "INDISIM_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
+  endif()
+  # An undefined behaviour stops the input like a crash, so that the fuzzer keeps it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)

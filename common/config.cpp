@@ -177,7 +177,9 @@ double ParamReader::to_real(std::string_view key, const YAML::Node& value, const
   } catch (const YAML::Exception&) {
     fail(key, "expected a number, got '" + value.Scalar() + "'");
   }
-  if (std::isnan(number)) fail(key, "must not be NaN");
+  // An infinity passes every open range check and then poisons the run (an infinite gain or
+  // reference gives a trace of inf and NaN): no parameter has a use for one.
+  if (!std::isfinite(number)) fail(key, "must be a finite number, got " + value.Scalar());
   const bool below = spec.min_open ? number <= spec.min : number < spec.min;
   const bool above = spec.max_open ? number >= spec.max : number > spec.max;
   if (below || above) {

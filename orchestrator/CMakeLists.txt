@@ -13,10 +13,15 @@ target_compile_definitions(indisim_build_info PRIVATE INDISIM_VERSION="${PROJECT
                            INDISIM_BUILD_TYPE="$<CONFIG>")
 target_link_libraries(indisim_build_info PRIVATE fastrtps SUNDIALS::cvode_shared)
 
-# The orchestrator: wiring of every component for validation, row assembly and scoring, traces, the
+# The wiring of every component for validation: what loads and checks a scenario without DDS
+# (the fuzz targets of tests/fuzz/ link it alone).
+add_library(indisim_component_builders STATIC component_builders.cpp)
+target_link_libraries(indisim_component_builders PUBLIC
+  indisim_scenario indisim_plant indisim_sensors indisim_controller)
+
+# The orchestrator: row assembly and scoring, traces, the
 # run watchdog, the orchestrator node, the run driver, and the CLI that only parses options.
 add_library(indisim_orchestrator STATIC
-  component_builders.cpp
   node/orchestrator_node.cpp
   node_driver.cpp
   process_supervisor.cpp
@@ -28,7 +33,7 @@ add_library(indisim_orchestrator STATIC
   trace_writer.cpp
 )
 target_link_libraries(indisim_orchestrator PUBLIC
-  indisim_scenario indisim_plant_node indisim_sensors_node indisim_controller_node indisim_dds
+  indisim_component_builders indisim_scenario indisim_plant_node indisim_sensors_node indisim_controller_node indisim_dds
   indisim_build_info spdlog::spdlog)
 
 add_subdirectory(analysis)

@@ -3,6 +3,7 @@
 #include "controller/controller_factory.hpp"
 #include "plant/plant_factory.hpp"
 #include "plant/plant_runner.hpp"
+#include "scenario/composition.hpp"
 #include "sensors/sensor_emulator.hpp"
 
 namespace indisim::orchestrator {
@@ -51,6 +52,20 @@ const scenario::ComponentBuilders& component_builders() {
 scenario::Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
                                  std::int64_t seed_override) {
   return scenario::load_scenario(root, context, component_builders(), seed_override);
+}
+
+scenario::Scenario load_scenario_file(const std::string& file, const std::vector<std::string>& sets,
+                                      const std::vector<std::string>& swaps,
+                                      std::int64_t seed_override) {
+  config::LoadContext context;
+  try {
+    YAML::Node root = scenario::resolve_scenario_file(file, sets, context);
+    scenario::append_swaps(root, swaps);
+    return load_scenario(root, context, seed_override);
+  } catch (const YAML::Exception& error) {
+    // A conversion no loader checked (a list where a name belongs): still the configuration's.
+    throw config::ConfigError(file, error.what());
+  }
 }
 
 }  // namespace indisim::orchestrator

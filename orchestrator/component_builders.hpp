@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "common/config.hpp"
 #include "scenario/scenario.hpp"
@@ -18,5 +20,12 @@ const scenario::ComponentBuilders& component_builders();
 /// scenario::load_scenario with component_builders().
 scenario::Scenario load_scenario(const YAML::Node& root, config::LoadContext& context,
                                  std::int64_t seed_override = -1);
+
+/// The validation `indisim run` does before it starts anything: `file` with its includes and
+/// profiles, the `--set` overrides and `--swap` entries applied, every block built. Throws
+/// config::ConfigError naming the key path, also for a YAML conversion no loader checked.
+scenario::Scenario load_scenario_file(const std::string& file, const std::vector<std::string>& sets,
+                                      const std::vector<std::string>& swaps,
+                                      std::int64_t seed_override = -1);
 
 }  // namespace indisim::orchestrator

@@ -73,16 +73,8 @@ struct InProcessComponents {
 
 // The validated scenario of the run, with the seed it uses recorded in its text.
 std::shared_ptr<scenario::Scenario> validated_scenario(const RunRequest& request) {
-  config::LoadContext context;
-  std::shared_ptr<scenario::Scenario> s;
-  try {
-    YAML::Node root = scenario::resolve_scenario_file(request.scenario_file, request.sets, context);
-    scenario::append_swaps(root, request.swaps);
-    s = std::make_shared<scenario::Scenario>(load_scenario(root, context, request.seed));
-  } catch (const YAML::Exception& error) {
-    // A conversion no loader checked (a list where a name belongs): still the configuration's.
-    throw config::ConfigError(request.scenario_file, error.what());
-  }
+  auto s = std::make_shared<scenario::Scenario>(
+      load_scenario_file(request.scenario_file, request.sets, request.swaps, request.seed));
   for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
   scenario::record_seed(*s);
   return s;

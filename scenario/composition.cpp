@@ -260,7 +260,9 @@ YAML::Node resolve_scenario_file(const fs::path& file, const std::vector<std::st
     const std::string profile = sensors["profile"].Scalar();
     std::optional<YAML::Node> base;
     for (const auto& directory : profile_directories(file)) {
-      if (fs::exists(directory / (profile + ".yaml"))) {
+      // A name the file system cannot look up (longer than a file name may be) names no profile.
+      std::error_code error;
+      if (fs::exists(directory / (profile + ".yaml"), error)) {
         base = read_yaml_file(directory / (profile + ".yaml"), "sensors.profile");
         break;
       }

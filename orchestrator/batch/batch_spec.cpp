@@ -16,6 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// More runs than a batch can hold: run indices are uint64 and every run is a row of the result
+// store, so a product beyond this is a mistake in the file (a pasted axis), and checking it as a
+// double keeps the product of the axes from wrapping around before it is checked.
+constexpr double kMaxRuns = 1e9;
+
 std::string flow_text(const YAML::Node& node) {
   YAML::Emitter emitter;
   emitter.SetDoublePrecision(17);
@@ -207,9 +212,13 @@ BatchSpec parse_batch(const std::string& text, const fs::path& directory) {
   const std::string base =
       top.text("base", "the base scenario file of every run, relative to the batch file", "");
   if (base.empty()) throw config::ConfigError("base", "missing: the base scenario file");
-  spec.base =
-      fs::weakly_canonical(fs::path(base).is_absolute() ? fs::path(base) : directory / base);
-  if (!fs::is_regular_file(spec.base))
+  // The error_code forms: a path the file system cannot even look up (a name longer than the
+  // system allows) is the batch file's error, not a failure of the batch.
+  const fs::path given = fs::path(base).is_absolute() ? fs::path(base) : directory / base;
+  std::error_code error;
+  spec.base = fs::weakly_canonical(given, error);
+  if (error) throw config::ConfigError("base", given.string() + ": " + error.message());
+  if (!fs::is_regular_file(spec.base, error))
     throw config::ConfigError("base", "no such file: " + spec.base.string());
   spec.seed =
       static_cast<std::uint64_t>(top.integer("seed", "the batch seed: the run seeds follow from it",
@@ -231,6 +240,9 @@ BatchSpec parse_batch(const std::string& text, const fs::path& directory) {
         throw config::ConfigError(path, "empty sweep: give at least one value");
       for (const auto& value : entry.second) axis.values.push_back(flow_text(value));
       spec.sweep.push_back(std::move(axis));
+      double points = 1;
+      for (const auto& each : spec.sweep) points *= static_cast<double>(each.values.size());
+      if (points > kMaxRuns) throw config::ConfigError(path, "the sweep has more than 1e9 points");
     }
   }
   if (top.has("monte_carlo")) {
@@ -245,6 +257,11 @@ BatchSpec parse_batch(const std::string& text, const fs::path& directory) {
         spec.vary.push_back({key, parse_distribution(entry.second, "monte_carlo.vary." + key)});
       }
     }
+  }
+  if (static_cast<double>(spec.sweep_points()) * static_cast<double>(spec.samples) > kMaxRuns) {
+    throw config::ConfigError("monte_carlo.samples",
+                              std::to_string(spec.sweep_points()) + " sweep points x " +
+                                  std::to_string(spec.samples) + " samples is more than 1e9 runs");
   }
   context.check_unused(root);
   std::vector<std::string> seen;

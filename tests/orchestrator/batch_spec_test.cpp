@@ -221,6 +221,25 @@ TEST(BatchSpec, BadFilesNameTheKeyPath) {
   EXPECT_EQ(error_path("seed: -1\n"), "seed");
   EXPECT_EQ(error_path("set: { plant.F: 1 }\nsweep: { plant.F: [1, 2] }\n"), "plant.F");
   EXPECT_THROW(parse_batch("base: no_such_file.yaml\n", kStudies), config::ConfigError);
+  // A name longer than NAME_MAX (255 bytes on Linux) cannot even be looked up.
+  EXPECT_THROW(parse_batch("base: " + std::string(300, 'b') + ".yaml\n", kStudies),
+               config::ConfigError);
+}
+
+// More than 1e9 runs is refused naming the key that crossed the bound, also where the product of
+// the axes (1000^7 = 1e21) would wrap around a 64-bit count.
+TEST(BatchSpec, MoreThanABillionRunsIsRejected) {
+  std::string axis = "[0";
+  for (int i = 1; i < 1000; ++i) axis += "," + std::to_string(i);
+  axis += "]";
+  std::string sweep = "sweep: {";
+  for (const char* key : {"a", "b", "c", "d", "e", "f", "g"})
+    sweep += std::string(key) + ": " + axis + (key[0] == 'g' ? "}\n" : ", ");
+  EXPECT_EQ(error_path(sweep), "sweep.d");
+  EXPECT_EQ(error_path("sweep: { a: " + axis + " }\nmonte_carlo: { samples: 2000000 }\n"),
+            "monte_carlo.samples");
+  EXPECT_EQ(parse("sweep: { a: " + axis + " }\nmonte_carlo: { samples: 1000000 }\n").run_count(),
+            1000000000u);
 }
 
 }  // namespace
