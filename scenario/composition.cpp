@@ -87,8 +87,9 @@ bool has_alias(const std::string& text) {
   std::istringstream in(text);
   YAML::Parser parser(in);
   AliasCounter counter;
-  while (parser.HandleNextDocument(counter)) {
-  }
+  // The first document only: it is all YAML::Load reads, and yaml-cpp 0.7 reports a next document
+  // forever after some malformed text ("[0], x" then "{}s" on the next line).
+  parser.HandleNextDocument(counter);
   return counter.aliases > 0;
 }
 
