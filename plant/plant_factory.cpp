@@ -1,5 +1,7 @@
 #include "plant/plant_factory.hpp"
 
+#include <stdexcept>
+
 #include "plant/plant_registry.hpp"
 
 namespace indisim::plant {
@@ -55,7 +57,13 @@ PlantSetup build_plant(const config::ParamReader& plant_block, std::uint64_t run
   setup.output_step = static_cast<Nanoseconds>(std::llround(1e9 / output_rate));
   setup.disturbances = std::make_unique<Disturbances>(
       load_disturbance_params(plant_block.child("disturbances")), run_seed);
-  setup.model = entry->build(plant_block, setup.disturbances.get());
+  try {
+    setup.model = entry->build(plant_block, setup.disturbances.get());
+  } catch (const std::invalid_argument& error) {
+    // A model that cannot be set up from its parameters (the Bebop 2's hover equilibrium beyond
+    // omega_max) says so with invalid_argument: the configuration's error, exit 2 like the others.
+    throw config::ConfigError("plant", error.what());
+  }
   if (setup.integrator.method == IntegrationMethod::exact && !setup.model->linear_system()) {
     plant_block.child("integrator")
         .fail("method", "exact needs a linear time-invariant model (plant.model linear), not " +
