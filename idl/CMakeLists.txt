@@ -4,9 +4,9 @@
 # build: one command generates all of them.
 #
 # With their type objects (-typeobject): every process registers them once (type_objects.cpp,
-# register_type_objects()), so that type-aware tools can decode the samples (Fast DDS announces
-# each endpoint's TypeObject in discovery) and `indisim echo` prints any topic by its IDL field
-# names. fastddsgen also makes every constructor of a type register them again, a mutex and
+# register_type_objects()), so that `indisim echo` prints any topic by its IDL field names. They are
+# not announced in discovery (docs/PROTOCOL.md, "Type information": Fast DDS 2.9 participants
+# without type objects, the discovery server among them, crash on receiving one). fastddsgen also makes every constructor of a type register them again, a mutex and
 # several map lookups in Fast DDS's TypeObjectFactory per constructed sample (and per entry of a
 # sequence that grows); those calls are deleted from the generated constructors, so the hot path
 # runs the same code as without type objects.

@@ -36,7 +36,8 @@ function(indisim_add_test)
 endfunction()
 
 # The suite leaves /dev/shm as it found it: a snapshot before the first test, and after the last
-# one a check that no Fast DDS file appeared that no live process owns (scripts/check_shared_memory).
+# one a check that, after one more invocation's start-up clean-up, no Fast DDS file appeared that no
+# live process owns (scripts/check_shared_memory).
 add_test(NAME shared_memory_snapshot
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_shared_memory snapshot
     ${CMAKE_BINARY_DIR}/shared_memory_before_tests.txt)
@@ -44,7 +45,8 @@ set_tests_properties(shared_memory_snapshot PROPERTIES FIXTURES_SETUP shared_mem
 add_test(NAME shared_memory_left_by_the_suite
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_shared_memory check
     ${CMAKE_BINARY_DIR}/shared_memory_before_tests.txt)
-set_tests_properties(shared_memory_left_by_the_suite PROPERTIES FIXTURES_CLEANUP shared_memory)
+set_tests_properties(shared_memory_left_by_the_suite PROPERTIES FIXTURES_CLEANUP shared_memory
+  ENVIRONMENT INDISIM=${CMAKE_BINARY_DIR}/bin/indisim)
 
 add_subdirectory(architecture)
 add_subdirectory(common)

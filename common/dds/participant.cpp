@@ -291,9 +291,13 @@ Topic* Participant::topic(TypeSupport type) {
   const std::string type_name = type.get_type_name();
   const std::string name = topic_name_of(type_name);
   if (auto found = topics_.find(name); found != topics_.end()) return found->second;
-  // Discovery announces the type object (PID_TYPE_OBJECT, which other vendors ignore) but not the
-  // XTypes 1.3 type information: Eclipse Cyclone DDS 0.10 finds Fast DDS 2.9's encoding of it
-  // invalid and drops the whole endpoint, so nothing would match (docs/PROTOCOL.md).
+  // Discovery announces neither the type object nor the XTypes 1.3 type information: a Fast DDS 2.9
+  // participant whose own types carry no type object (the fast-discovery-server tool, any other
+  // Fast DDS program) dereferences a null pointer when it discovers an endpoint announcing one
+  // (TypeIdentifier::_d), and Eclipse Cyclone DDS 0.10 finds Fast DDS 2.9's encoding of the type
+  // information invalid and drops the whole endpoint (docs/PROTOCOL.md). The type objects stay
+  // registered in this process, for `indisim echo`.
+  type->auto_fill_type_object(false);
   type->auto_fill_type_information(false);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register DDS type " + type_name);

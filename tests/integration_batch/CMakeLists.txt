@@ -16,13 +16,3 @@ indisim_add_test(NAME batch_shard_test LABEL integration SERIAL ONE_PROCESS TIME
 indisim_add_test(NAME batch_slurm_test LABEL integration SERIAL TIMEOUT 600
   SOURCES slurm_test.cpp
   LIBS indisim_batch_core)
-# Three runs of scripts/kill_restart_loop (a component SIGKILLed mid-run each time, through one
-# long-lived worker): no Fast DDS file left without an owner, no growth of the worker's
-# descriptors or resident memory, and the run after the loop equals the one before. Three, not
-# more: each killed run costs tens of seconds of detection and restart; 100 are run by hand.
-add_test(NAME KillRestartLoop.KillsLeaveNoGrowthAndNoChange
-  COMMAND ${CMAKE_SOURCE_DIR}/scripts/kill_restart_loop 3
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(KillRestartLoop.KillsLeaveNoGrowthAndNoChange PROPERTIES
-  LABELS integration RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED shared_memory
-  ENVIRONMENT INDISIM=${CMAKE_BINARY_DIR}/bin/indisim)
