@@ -4,9 +4,12 @@ namespace indisim::dds {
 namespace {
 
 // Per-thread trampoline state: set while this thread runs dispatched work, with the work it posted.
+// A queue that lets go of each item as it runs: an in-process run is one chain from its first step
+// to its last (about ten items a step), and a list that kept what already ran would grow by about
+// 80 bytes a step, 800 MB over 10^7 steps.
 struct ThreadQueue {
   const Dispatcher* owner = nullptr;
-  std::vector<DispatchTarget*> pending;
+  std::deque<DispatchTarget*> pending;
 };
 thread_local ThreadQueue this_thread_queue;
 
@@ -33,8 +36,10 @@ void Dispatcher::stop() {
 
 void Dispatcher::drain_local() {
   auto& queue = this_thread_queue.pending;
-  for (std::size_t i = 0; i < queue.size(); ++i) {
-    queue[i]->process();
+  while (!queue.empty()) {
+    DispatchTarget* target = queue.front();
+    queue.pop_front();
+    target->process();
     // Only the dedicated thread drains a dedicated dispatcher, so this takes work posted from
     // other threads into the chain instead of leaving it until the chain ends.
     if (mode_ == Mode::dedicated_thread && shared_waiting_.load(std::memory_order_acquire)) {
@@ -44,7 +49,6 @@ void Dispatcher::drain_local() {
       shared_waiting_.store(false, std::memory_order_release);
     }
   }
-  queue.clear();
 }
 
 void Dispatcher::post(DispatchTarget* target) {

@@ -1,8 +1,10 @@
 // The dispatcher's ordering guarantees, without DDS.
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <thread>
 
 #include "common/dds/dispatcher.hpp"
@@ -49,6 +51,45 @@ TEST(Dispatcher, WorkFromOtherThreadsRunsDuringALongLocalChain) {
   dispatcher.stop();
   ASSERT_GE(heartbeat.ran_at_.load(), 0);
   EXPECT_LT(heartbeat.ran_at_.load(), 400);
+}
+
+// Heap bytes in use: small blocks and the ones glibc maps on their own (a large array).
+std::size_t heap_in_use() {
+  const struct mallinfo2 info = mallinfo2();
+  return info.uordblks + info.hblkhd;
+}
+
+// A chain of work without pause that notes the heap in use at its last link.
+class Tally final : public DispatchTarget {
+ public:
+  Tally(Dispatcher& dispatcher, int links) : dispatcher_(dispatcher), remaining_(links) {}
+  void process() override {
+    if (--remaining_ > 0) {
+      dispatcher_.post(this);
+    } else {
+      heap_at_end_ = heap_in_use();
+    }
+  }
+  std::atomic<std::size_t> heap_at_end_{0};
+
+ private:
+  Dispatcher& dispatcher_;
+  int remaining_;
+};
+
+// A chain of 10^6 links (an in-process run of about 10^5 steps) holds no memory for the links that
+// already ran: keeping them would take 8 bytes a link, 8 MB; the heap may grow by at most 1 MB
+// (the queue's block and the allocator's own bookkeeping need a few kB).
+TEST(Dispatcher, ALongLocalChainKeepsNoMemoryForTheWorkThatRan) {
+  for (const auto mode :
+       {Dispatcher::Mode::inline_in_listener, Dispatcher::Mode::dedicated_thread}) {
+    Dispatcher dispatcher(mode);
+    Tally chain(dispatcher, 1'000'000);
+    const std::size_t before = heap_in_use();
+    dispatcher.post(&chain);
+    while (chain.heap_at_end_ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_LT(chain.heap_at_end_.load(), before + (1u << 20));
+  }
 }
 
 }  // namespace
