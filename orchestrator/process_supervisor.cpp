@@ -168,15 +168,22 @@ void remove_fast_dds_files(const std::string& lock_name) {
   std::filesystem::remove(kSharedMemory / lock_name, error);
 }
 
-// The names of the /dev/shm files that processes other than this one map (from /proc/PID/maps).
-std::set<std::string> shared_memory_mapped_by_others() {
-  const std::string own = std::to_string(getpid());
+// Whose mappings keep a port without a listener: a process that leaves without deleting its
+// participant ignores its own (they go with it); one whose participant stays keeps them.
+enum class OwnMappings { ignored, kept };
+
+// The names of the /dev/shm files that processes map (from /proc/PID/maps), this one's only when
+// `own` is kept.
+std::set<std::string> shared_memory_mapped(OwnMappings own) {
+  const std::string self = std::to_string(getpid());
   const std::string prefix = kSharedMemory.string() + "/";
   std::set<std::string> mapped;
   std::error_code error;
   for (const auto& process : std::filesystem::directory_iterator("/proc", error)) {
     const std::string pid = process.path().filename().string();
-    if (pid == own || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if ((own == OwnMappings::ignored && pid == self) ||
+        pid.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     std::ifstream maps(process.path() / "maps");
     std::string line;
     while (std::getline(maps, line)) {
@@ -210,9 +217,9 @@ void clean_stale_lock_files(double min_age_s) {
 // would ever remove it (a full test suite left about 40 of these files, with their semaphores).
 // Ports modified less than `min_age_s` ago are left: a listener creates its port an instant
 // before its lock file. /proc is read once, and only when there is such a port.
-void remove_orphan_ports(double min_age_s) {
+void remove_orphan_ports(double min_age_s, OwnMappings own) {
   const auto now = std::filesystem::file_time_type::clock::now();
-  std::optional<std::set<std::string>> mapped_by_others;
+  std::optional<std::set<std::string>> mapped;
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(kSharedMemory, error)) {
     const std::string name = entry.path().filename().string();
@@ -223,8 +230,8 @@ void remove_orphan_ports(double min_age_s) {
       const auto modified = std::filesystem::last_write_time(entry.path(), age_error);
       if (age_error || std::chrono::duration<double>(now - modified).count() < min_age_s) continue;
     }
-    if (!mapped_by_others) mapped_by_others = shared_memory_mapped_by_others();
-    if (mapped_by_others->count(name) == 0) remove_fast_dds_files(name + "_el");
+    if (!mapped) mapped = shared_memory_mapped(own);
+    if (mapped->count(name) == 0) remove_fast_dds_files(name + "_el");
   }
 }
 
@@ -236,11 +243,15 @@ void clean_stale_shared_memory() {
 
 void clean_stale_shared_memory_at_start() {
   clean_stale_lock_files(kStaleAge_s);
-  remove_orphan_ports(kStaleAge_s);
+  remove_orphan_ports(kStaleAge_s, OwnMappings::ignored);
 }
 
 void remove_orphan_ports_at_exit() {
-  remove_orphan_ports(0);
+  remove_orphan_ports(0, OwnMappings::ignored);
+}
+
+void remove_orphan_ports_of_stopped_children() {
+  remove_orphan_ports(0, OwnMappings::kept);
 }
 
 void remove_own_shared_memory() {
@@ -266,7 +277,7 @@ void remove_own_shared_memory() {
         own.count({file.st_dev, file.st_ino}) > 0)
       remove_fast_dds_files(lock_name);
   }
-  remove_orphan_ports(0);
+  remove_orphan_ports(0, OwnMappings::ignored);
 }
 
 }  // namespace indisim::orchestrator

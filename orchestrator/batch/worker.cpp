@@ -81,6 +81,7 @@ void Worker::stop_slot(std::uint32_t lane, double grace_s) {
   if (!slot.supervisor) return;
   slot.supervisor->stop_all(grace_s);
   if (slot.supervisor->any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  orchestrator::remove_orphan_ports_of_stopped_children();
   slot.supervisor.reset();
 }
 
