@@ -90,4 +90,6 @@ add_subdirectory(sensors)
 add_subdirectory(controller)
 add_subdirectory(orchestrator)
 add_subdirectory(tests)
-add_subdirectory(bench)
+# Built by scripts/bench (and scripts/bench_security), which name their targets; not by scripts/build
+# or scripts/test, whose tests never run them.
+add_subdirectory(bench EXCLUDE_FROM_ALL)
