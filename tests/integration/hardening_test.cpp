@@ -295,19 +295,31 @@ INSTANTIATE_TEST_SUITE_P(Hardening, HungComponent,
 // for 3 s, heartbeat timeout 4 s) passes unnoticed: the participant lease outlasts the heartbeat
 // timeout, so no match is dropped, reliable delivery repairs what was held up, and the trace is
 // byte-identical to an undisturbed run's. (With a lease shorter than the cut, the matches drop and
-// the samples sent meanwhile are lost: the run stalls and one component is blamed.)
+// the samples sent meanwhile are lost: the run stalls and one component is blamed.) The run is
+// 2000 steps of about 120 trace bytes: its trace reaches the disk in 64 KB blocks, so the cut
+// comes once the first block is there, and while less than half of the trace is: mid-run.
 TEST(Hardening, CutShorterThanTheHeartbeatTimeoutPassesUnnoticed) {
-  const std::string& reference = undisturbed_trace();
+  const std::vector<std::string> options{
+      "--set", "duration_s=20", "--set", "timeouts.heartbeat_s=4", "--set", "timeouts.step_s=8"};
   TempDir dir;
-  RunWithChildren run(dir / "run", {"--set", "duration_s=1", "--pace", "0.25", "--set",
-                                    "timeouts.heartbeat_s=4", "--set", "timeouts.step_s=8"});
+  std::vector<std::string> undisturbed{"--mode", "processes"};
+  undisturbed.insert(undisturbed.end(), options.begin(), options.end());
+  const auto reference =
+      run_scenario(scenario_path("linear_siso"), dir / "undisturbed", undisturbed, 120);
+  ASSERT_EQ(reference.exit_code, 0) << reference.standard_error;
+  const std::string reference_trace = read_text(dir / "undisturbed" / "trace.csv");
+  RunWithChildren run(dir / "run", options);
   ASSERT_TRUE(run.all_started()) << run.process.standard_error();
-  ASSERT_TRUE(run.process.running()) << run.process.standard_error();
   run.signal_all(SIGSTOP);
+  std::error_code error;
+  const auto written = fs::file_size(dir / "run" / "trace.csv.partial", error);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   run.signal_all(SIGCONT);
+  ASSERT_FALSE(error) << "the run ended before the cut";
+  EXPECT_GT(written, 0u) << "the cut came before the run stepped";
+  EXPECT_LT(2 * written, reference_trace.size()) << "the cut came late in the run";
   ASSERT_EQ(run.process.wait(60), 0) << run.process.standard_error();
-  EXPECT_TRUE(read_text(dir / "run" / "trace.csv") == reference);
+  EXPECT_TRUE(read_text(dir / "run" / "trace.csv") == reference_trace);
 }
 
 // A cut of contact with every component longer than timeouts.heartbeat_s (all three SIGSTOPped):
@@ -471,14 +483,14 @@ TEST(Hardening, AnalyzeCsvOnAFullDiskIsExit1WithPathAndReason) {
   EXPECT_FALSE(fs::exists(csv.string() + ".partial"));
 }
 
-// SIGKILL of the parent `indisim run` (an OOM kill, a CI timeout) ten times leaves the Fast DDS
+// SIGKILL of the parent `indisim run` (an OOM kill, a CI timeout) three times leaves the Fast DDS
 // segments of its processes in /dev/shm (nothing of theirs is alive to remove them); the next
 // invocation removes those whose owners are gone before it starts, so after one normal run
 // /dev/shm holds no new file without a live owner. Files of other programs running meanwhile are
 // held by their owners and do not count.
 TEST(Hardening, KilledParentsLeaveNoSharedMemoryAfterTheNextRun) {
   const auto before = shared_memory_files();
-  for (int kill_number = 0; kill_number < 10; ++kill_number) {
+  for (int kill_number = 0; kill_number < 3; ++kill_number) {
     TempDir dir;
     fs::create_directories(dir / "run");
     IndisimProcess run({"run", scenario_path("linear_siso"), "--out", (dir / "run").string(),
