@@ -14,6 +14,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -243,14 +244,26 @@ TEST(StabilityCosim, IdealActuatorMismatchBelowHalfDivergesAboveConverges) {
 }
 
 // Every run of a stable scenario completes (exit 0): no run ends by a signal, at start or at
-// teardown.
+// teardown. 60 runs: a start-up or teardown race that strikes 1 run in 15 escapes them with a
+// probability of (14/15)^60 = 1.6 %. Three at a time, since a run mostly waits (for discovery, for
+// its components' exit) and such a race lies within one run's process.
 TEST(StabilityCosim, InprocessRunsNeverCrash) {
   const ScratchDir scratch;
-  for (int run = 0; run < 60; ++run) {
-    const std::string command =
-        run_command({"controller.period_s=0.07"}, scratch.path() / ("run" + std::to_string(run)));
-    EXPECT_EQ(std::system(command.c_str()), 0) << "run " << run;
+  constexpr int kRuns = 60;
+  constexpr int kAtOnce = 3;
+  std::vector<int> statuses(kRuns, -1);
+  std::vector<std::thread> workers;
+  for (int first = 0; first < kAtOnce; ++first) {
+    workers.emplace_back([&, first] {
+      for (int run = first; run < kRuns; run += kAtOnce) {
+        statuses[run] = std::system(run_command({"controller.period_s=0.07"},
+                                                scratch.path() / ("run" + std::to_string(run)))
+                                        .c_str());
+      }
+    });
   }
+  for (auto& worker : workers) worker.join();
+  for (int run = 0; run < kRuns; ++run) EXPECT_EQ(statuses[run], 0) << "run " << run;
 }
 
 }  // namespace

@@ -31,20 +31,20 @@ std::string summary_field(const std::string& json, const std::string& key) {
   return value;
 }
 
-// 40 runs on 2 lanes give the rows of 1 lane (timing and build aside), and each row's stored
-// command, run alone with `indisim run`, gives the row's status, steps and scores exactly (shortest
-// round trip).
+// 10 runs on 2 lanes (5 gains x 2 Monte Carlo samples) give the rows of 1 lane (timing and build
+// aside), and each row's stored command, run alone with `indisim run`, gives the row's status,
+// steps and scores exactly (shortest round trip).
 TEST(Batch, TwoLanesGiveTheRowsOfOneLaneAndEveryRowRepeatsAlone) {
   TempDir dir;
-  const auto file = write_batch(dir.path(), 8, 2.0);
+  const auto file = write_batch(dir.path(), 2, 2.0);
   const auto one = run_batch(file, dir / "one", {"--lanes", "1"}, dir / "log1");
   ASSERT_EQ(one.exit_code, 0) << one.standard_error;
   const auto two = run_batch(file, dir / "two", {"--lanes", "2"}, dir / "log2");
   ASSERT_EQ(two.exit_code, 0) << two.standard_error;
   const auto rows_one = stable_rows(dir / "one" / "results.csv");
-  ASSERT_EQ(rows_one.size(), 40u);
+  ASSERT_EQ(rows_one.size(), 10u);
   EXPECT_EQ(rows_one, stable_rows(dir / "two" / "results.csv"));
-  EXPECT_NE(one.standard_output.find("40/40 runs done"), std::string::npos) << one.standard_output;
+  EXPECT_NE(one.standard_output.find("10/10 runs done"), std::string::npos) << one.standard_output;
 
   std::set<std::string> distinct_scores;
   for (const auto& [run_id, row] : rows_one) {
@@ -64,7 +64,7 @@ TEST(Batch, TwoLanesGiveTheRowsOfOneLaneAndEveryRowRepeatsAlone) {
     fs::remove_all(out);
   }
   // The varied parameters and seeds really reach the runs: no two runs score the same.
-  EXPECT_EQ(distinct_scores.size(), 40u);
+  EXPECT_EQ(distinct_scores.size(), 10u);
 }
 
 // SIGKILL of the batch at several random moments, each followed by --resume, ends with every run

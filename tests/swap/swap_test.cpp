@@ -373,11 +373,11 @@ TEST(HotPlug, JoinedControllerTakesOverAtTheRequestedStep) {
 }
 
 // The linear demo with three differently tuned standbys a, b, c (K_x = 3, 12 and 5 against the
-// main controller's 7) and the given `swaps:` list, 2.1 s long (210 steps of 10 ms).
+// main controller's 7) and the given `swaps:` list, 1 s long (100 steps of 10 ms).
 fs::path linear_with_standbys(const fs::path& dir, const std::string& swaps) {
   const fs::path file = dir / "scenario.yaml";
   std::ofstream(file) << "include: [" << INDISIM_CONFIG_DIR << "/scenarios/linear_siso.yaml]\n"
-                      << "duration_s: 2.1\n"
+                      << "duration_s: 1\n"
                       << "controllers:\n"
                       << "  a: {type: indi, K_x: 3}\n"
                       << "  b: {type: indi, K_x: 12}\n"
@@ -388,7 +388,7 @@ fs::path linear_with_standbys(const fs::path& dir, const std::string& swaps) {
 
 class ShorterSchedule : public ::testing::TestWithParam<std::string> {};
 
-// The scenario hands control to a at step 100 and to b at step 200; a request while the run goes on
+// The scenario hands control to a at step 60 and to b at step 80; a request while the run goes on
 // hands it to c at step 50, which replaces both (a swap drops every swap scheduled at or after its
 // step). The plant must then fly c from step 50 on, as the orchestrator records it: the trace is
 // byte-identical to that of a run that schedules only 50 -> c, whose plant integrates c's commands
@@ -403,7 +403,7 @@ TEST_P(ShorterSchedule, RequestBeforeEveryScheduledSwapReplacesThemInThePlantToo
                         (reference / "out").string()),
             0);
   const fs::path scheduled_file =
-      linear_with_standbys(scheduled, "[{t_s: 1, to: a}, {t_s: 2, to: b}]");
+      linear_with_standbys(scheduled, "[{t_s: 0.6, to: a}, {t_s: 0.8, to: b}]");
   // --pace 0.2: step 50 comes 2.5 s of wall time after the first step. The request goes out once
   // the run has started, so that the plant holds the longer schedule of the first grants.
   BackgroundRun run("run " + scheduled_file.string() + " --mode " + mode + " --pace 0.2 --out " +
@@ -427,40 +427,37 @@ TEST_P(ShorterSchedule, RequestBeforeEveryScheduledSwapReplacesThemInThePlantToo
 
 INSTANTIATE_TEST_SUITE_P(Modes, ShorterSchedule, ::testing::Values("inprocess", "processes"));
 
-// Joins a controller with the file `controller_yaml` to a missile run and expects the join to be
-// refused: the joining process exits 2 with `message` in its output, and the run completes
-// without it.
-void expect_join_refused(const std::string& name, const std::string& controller_yaml,
-                         const std::string& message) {
-  const fs::path out = fresh_dir(name);
-  const fs::path controller_file = out / "dev_controller.yaml";
-  std::ofstream(controller_file) << controller_yaml;
-  // 6 s of wall time: the joiner has that long to find the run.
+// A controller file with a misspelt key (kP for k_P) is refused when the controller joins, naming
+// the key, instead of flying the default gain; a controller whose type belongs to another vehicle
+// (the Citation's pid joining the missile) is a configuration error too, naming controller.type.
+// Both join one missile run at once: each joining process exits 2 with its key in its output, and
+// the run completes without either.
+TEST(HotPlug, JoinWithAnUnknownKeyOrATypeOfAnotherVehicleIsRefusedNamingTheKey) {
+  const fs::path out = fresh_dir("hotplug_refused");
+  const std::vector<std::pair<std::string, std::string>> joins{
+      {"controller:\n  type: indi_rate\n  kP: 5\n", "controller.kP"},
+      {"controller:\n  type: pid\n", "controller.type"}};
+  // 6 s of wall time: the joiners have that long to find the run.
   BackgroundRun run("run " + kScenario + " --mode processes --set duration_s=6 --pace 1 --out " +
                     (out / "run").string());
   ASSERT_FALSE(run.run_id.empty());
-  const pid_t joiner = spawn_indisim({"node", "controller", "--join", run.run_id, "--name", "dev",
-                                      "--controller-file", controller_file.string()},
-                                     out / "joiner.log");
-  EXPECT_EQ(wait_exit(joiner, 20), 2);
-  const std::string log = read_file(out / "joiner.log");
-  EXPECT_NE(log.find(message), std::string::npos) << log;
+  std::vector<pid_t> joiners;
+  for (std::size_t i = 0; i < joins.size(); ++i) {
+    const fs::path controller_file = out / ("dev" + std::to_string(i) + ".yaml");
+    std::ofstream(controller_file) << joins[i].first;
+    joiners.push_back(
+        spawn_indisim({"node", "controller", "--join", run.run_id, "--name",
+                       "dev" + std::to_string(i), "--controller-file", controller_file.string()},
+                      out / ("joiner" + std::to_string(i) + ".log")));
+  }
+  for (std::size_t i = 0; i < joins.size(); ++i) {
+    EXPECT_EQ(wait_exit(joiners[i], 20), 2) << joins[i].second;
+    const std::string log = read_file(out / ("joiner" + std::to_string(i) + ".log"));
+    EXPECT_NE(log.find(joins[i].second), std::string::npos) << log;
+  }
   const auto [exit_code, output] = run.finish();
   EXPECT_EQ(exit_code, 0) << output;
   EXPECT_NE(read_file(out / "run" / "summary.json").find("\"joins\": []"), std::string::npos);
-}
-
-// A controller file with a misspelt key (kP for k_P) is refused when the controller joins, naming
-// the key, instead of flying the default gain.
-TEST(HotPlug, JoinWithAnUnknownKeyIsRefusedNamingTheKey) {
-  expect_join_refused("hotplug_unknown_key", "controller:\n  type: indi_rate\n  kP: 5\n",
-                      "controller.kP");
-}
-
-// A controller whose type belongs to another vehicle (the Citation's pid joining the missile) is a
-// configuration error too, naming controller.type.
-TEST(HotPlug, JoinWithATypeOfAnotherVehicleIsRefused) {
-  expect_join_refused("hotplug_wrong_type", "controller:\n  type: pid\n", "controller.type");
 }
 
 // A join to a run that does not exist gives up after --timeout with exit 2, naming the run.
