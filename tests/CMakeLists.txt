@@ -1,8 +1,12 @@
 include(GoogleTest)
 
 # indisim_add_test(NAME <target> LABEL unit|integration|reference [SERIAL] [TIMEOUT s] SOURCES ... LIBS ...)
-# One GoogleTest executable; each test case becomes one ctest test carrying the label. SERIAL: tests that
-# start indisim processes run one at a time (ctest RUN_SERIAL), so their timing never competes.
+# One GoogleTest executable; each test case becomes one ctest test carrying the label. SERIAL: tests
+# whose outcome depends on timing or on having /dev/shm to themselves (a deadline, a stalled or killed
+# process, a count of leftover files) run one at a time (ctest RUN_SERIAL). Tests that only compare
+# the numbers of their runs (reference tests, the stability co-simulation) run beside the others:
+# every run has a session partition of its own, so runs at once never mix samples
+# (Lockstep.SimultaneousInvocationsDoNotMixSamples), and they end normally, leaving nothing.
 # ONE_PROCESS: one CTest entry that runs every test of the executable in one process (for tests that
 # share an expensive fixture, such as a batch run once in SetUpTestSuite); otherwise one entry per
 # test, discovered from the executable.
