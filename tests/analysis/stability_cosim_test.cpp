@@ -45,9 +45,11 @@ class ScratchDir {
   fs::path path_;
 };
 
-std::string run_command(const std::vector<std::string>& assignments, const fs::path& out) {
+std::string run_command(const std::vector<std::string>& assignments, const fs::path& out,
+                        int domain = 0) {
   std::string command = std::string(INDISIM_BINARY) + " run " + kScenario +
-                        " --mode inprocess --out " + out.string() + " --set duration_s=10";
+                        " --mode inprocess --out " + out.string() + " --set duration_s=10" +
+                        " --domain " + std::to_string(domain);
   for (const std::string& assignment : assignments) command += " --set " + assignment;
   return command + " > " + (out.string() + ".log") + " 2>&1";
 }
@@ -246,7 +248,8 @@ TEST(StabilityCosim, IdealActuatorMismatchBelowHalfDivergesAboveConverges) {
 // Every run of a stable scenario completes (exit 0): no run ends by a signal, at start or at
 // teardown. 60 runs: a start-up or teardown race that strikes 1 run in 15 escapes them with a
 // probability of (14/15)^60 = 1.6 %. Three at a time, since a run mostly waits (for discovery, for
-// its components' exit) and such a race lies within one run's process.
+// its components' exit) and such a race lies within one run's process; each of the three on a DDS
+// domain of its own (no other test uses 210 to 212), so that they do not discover one another.
 TEST(StabilityCosim, InprocessRunsNeverCrash) {
   const ScratchDir scratch;
   constexpr int kRuns = 60;
@@ -256,9 +259,10 @@ TEST(StabilityCosim, InprocessRunsNeverCrash) {
   for (int first = 0; first < kAtOnce; ++first) {
     workers.emplace_back([&, first] {
       for (int run = first; run < kRuns; run += kAtOnce) {
-        statuses[run] = std::system(run_command({"controller.period_s=0.07"},
-                                                scratch.path() / ("run" + std::to_string(run)))
-                                        .c_str());
+        statuses[run] =
+            std::system(run_command({"controller.period_s=0.07"},
+                                    scratch.path() / ("run" + std::to_string(run)), 210 + first)
+                            .c_str());
       }
     });
   }
