@@ -25,7 +25,7 @@ void write_file_atomically(const fs::path& file, std::string_view text) {
 
 OutputFile::OutputFile(const fs::path& file) : file_(file), temporary_(temporary_path_of(file)) {
   stream_ = std::fopen(temporary_.c_str(), "w");
-  if (stream_ == nullptr) throw std::runtime_error(output_error(file_, errno));
+  if (stream_ == nullptr) throw OutputError(output_error(file_, errno));
 }
 
 OutputFile::~OutputFile() {
@@ -53,12 +53,12 @@ void OutputFile::commit(int first_error) {
   std::error_code ignored;
   if (error != 0) {
     fs::remove(temporary_, ignored);
-    throw std::runtime_error(output_error(file_, error));
+    throw OutputError(output_error(file_, error));
   }
   if (std::rename(temporary_.c_str(), file_.c_str()) != 0) {
     error = errno;
     fs::remove(temporary_, ignored);
-    throw std::runtime_error(output_error(file_, error));
+    throw OutputError(output_error(file_, error));
   }
 }
 

@@ -7,15 +7,23 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace indisim {
 
+/// An output that could not be written ("cannot write <file>: <reason>"): a fault of where the
+/// output goes (a full disk, an I/O error), not of what produced it.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The temporary name `file` is written under before it is renamed into place.
 std::filesystem::path temporary_path_of(const std::filesystem::path& file);
 
-/// Writes `text` to `file` as above. Throws std::runtime_error "cannot write <file>: <reason>"
+/// Writes `text` to `file` as above. Throws OutputError "cannot write <file>: <reason>"
 /// (errno's text); the temporary file is removed then, and an older `file` stays as it was.
 void write_file_atomically(const std::filesystem::path& file, std::string_view text);
 
@@ -35,7 +43,7 @@ class OutputFile {
 
   std::FILE* stream() const { return stream_; }
   const std::filesystem::path& path() const { return file_; }
-  /// Throws std::runtime_error as write_file_atomically does (`first_error`: an errno seen by a
+  /// Throws OutputError as write_file_atomically does (`first_error`: an errno seen by a
   /// write before, 0 for none).
   void commit(int first_error = 0);
   /// Closes and removes the temporary file without renaming it.

@@ -123,6 +123,9 @@ struct RunResult {
   /// Components whose heartbeat fell silent (a hang): their processes are killed at once. Not in
   /// summary.json (the reason names them).
   std::vector<std::string> unresponsive;
+  /// The run's trace could not be written (OutputError, e.g. a full disk): the failure says
+  /// nothing about the scenario, so a batch stores no row for it. Not in summary.json.
+  bool output_failed = false;
   std::map<std::string, std::string> standbys;        // standby -> "shadowing" | "not ready" ...
   std::map<std::string, ComponentCounters> lockstep;  // component -> counters
   RunTiming timing;

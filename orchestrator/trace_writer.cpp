@@ -47,7 +47,7 @@ void TraceWriter::write_row(Nanoseconds t, std::span<const double> truth,
                             std::span<const double> diagnostics, const std::string& in_charge,
                             std::span<const double> standby_commands) {
   if (const int error = write_error_.load(std::memory_order_relaxed); error != 0)
-    throw std::runtime_error(output_error(file_->path(), error));
+    throw OutputError(output_error(file_->path(), error));
   BusyTimer busy(queueing_ns_);
   filling_.times.push_back(t);
   for (const auto part : {truth, reference, measured, command, diagnostics, standby_commands}) {

@@ -212,13 +212,15 @@ class BatchRunner {
            const std::atomic<int>& interrupt_signal) {
     std::size_t active = 0;
     while ((!pending.empty() || active > 0) && interrupt_signal == 0) {
-      for (auto& lane : lanes) submit(*lane, pending);
+      for (auto& lane : lanes) {
+        if (!submit(*lane, pending)) return false;
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       active = 0;
       bool all_failing = true;
       for (auto& lane : lanes) {
         for (auto& [index, result] : lane->poll()) {
-          store(index, result);
+          if (!store(index, result)) return false;
           ++done;
           failed += result.status != RunStatus::completed;
         }
@@ -237,33 +239,62 @@ class BatchRunner {
     return true;
   }
 
+  /// Why the batch stopped because an output could not be written ("" when it did not).
+  const std::string& output_failure() const { return output_failure_; }
+
  private:
   fs::path trace_dir(std::uint64_t index) const {
     return out_dir_ / "traces" / std::to_string(index);
   }
 
-  void submit(Lane& lane, std::deque<std::uint64_t>& pending) {
+  // False (the batch stops) when a run's trace directory cannot be made.
+  bool submit(Lane& lane, std::deque<std::uint64_t>& pending) {
     while (!pending.empty() && lane.accepts()) {
       const std::uint64_t index = pending.front();
-      pending.pop_front();
       fs::path trace;
       if (request_.keep_traces != "none") {
-        fs::create_directories(trace_dir(index));
+        std::error_code error;
+        fs::create_directories(trace_dir(index), error);
+        if (error) {
+          output_failure_ = "run " + std::to_string(index) + " could not start: cannot create " +
+                            trace_dir(index).string() + ": " + error.message();
+          spdlog::error("{}", output_failure_);
+          return false;
+        }
         trace = trace_dir(index) / "trace.csv";
       }
+      pending.pop_front();
       lane.submit(index, scenarios_.at(index), trace);
     }
+    return true;
   }
 
-  void store(std::uint64_t index, const orchestrator::RunResult& result) {
-    store_.insert(stored_row(spec_, points_[index], result, build_));
-    if (request_.keep_traces == "failed" && result.status == RunStatus::completed) {
-      fs::remove_all(trace_dir(index));
-    } else if (request_.keep_traces != "none") {
-      write_file_atomically(trace_dir(index) / "summary.json", result.to_json());
+  // Stores the run's row last, after its kept trace: a row stands for complete outputs, so a run
+  // whose outputs could not be written has none and runs again with --resume. False (the batch
+  // stops) when an output cannot be written: on a full disk every later run would fail as well.
+  bool store(std::uint64_t index, const orchestrator::RunResult& result) {
+    if (result.output_failed) {
+      // Its trace could not be written: a row would say the run failed, and --resume would never
+      // run it again.
+      output_failure_ = "run " + std::to_string(index) + ": " + result.reason;
+      spdlog::error("{}", output_failure_);
+      return false;
+    }
+    try {
+      if (request_.keep_traces == "failed" && result.status == RunStatus::completed) {
+        fs::remove_all(trace_dir(index));
+      } else if (request_.keep_traces != "none") {
+        write_file_atomically(trace_dir(index) / "summary.json", result.to_json());
+      }
+      store_.insert(stored_row(spec_, points_[index], result, build_));
+    } catch (const std::exception& error) {
+      output_failure_ = "run " + std::to_string(index) + " could not be stored: " + error.what();
+      spdlog::error("{}", output_failure_);
+      return false;
     }
     scenarios_.erase(index);
     spdlog::info("run {} {} {}", index, orchestrator::to_string(result.status), result.reason);
+    return true;
   }
 
   const BatchRequest& request_;
@@ -273,6 +304,7 @@ class BatchRunner {
   ResultStore& store_;
   fs::path out_dir_;
   std::string build_;
+  std::string output_failure_;
 };
 
 }  // namespace
@@ -375,15 +407,25 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   for (const auto& row : store.rows()) failed += row.status != RunStatus::completed;
   ProgressLine progress(stdout, shard.run_count(total), done);
   bool stopped_early = false;
+  std::string output_failure;
   if (!pending.empty()) {
     auto lanes = make_lanes(request, pool.get(), workers, pending.size(), out_dir / "logs");
     BatchRunner runner(request, spec, points, scenarios, store, out_dir);
     stopped_early = !runner.run(lanes, pending, progress, done, failed, interrupt_signal);
+    output_failure = runner.output_failure();
     // Runs still active (SIGINT, stop) get no row: --resume runs them again.
     for (auto& lane : lanes) lane->stop();
   }
   orchestrator::remove_orphan_ports_at_exit();
   progress.finish(done, failed);
+  if (!output_failure.empty()) {
+    // results.csv and the report would not fit either, and the store holds every row stored.
+    std::cerr << "\nindisim: " << output_failure << "\nindisim: the batch stops with " << done
+              << " of " << shard.run_count(total)
+              << " runs stored; once the outputs can be written, continue it with --resume\n";
+    spdlog::shutdown();
+    return kExitFailed;
+  }
   write_results_csv(store.rows(), spec.varied_keys(), out_dir / "results.csv");
   if (const auto warning = write_report(out_dir); !warning.empty()) {
     std::cerr << "indisim: warning: " << warning << "\n";

@@ -90,7 +90,10 @@ void Lane::submit(std::uint64_t index, std::shared_ptr<const scenario::Scenario>
 
 std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
   std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> ended;
-  if (!node_) return ended;
+  if (!node_) {
+    if (!retired_ && !running_) restart_when_answering();
+    return ended;
+  }
   const auto death = host_->check();
   if (death) {
     spdlog::warn("lane {}{}: {}", number_, host_->where(), *death);
@@ -102,10 +105,15 @@ std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
   }
   for (auto& [key, result] : node_->poll()) {
     active_.erase(key.run);
-    if (result.status != orchestrator::RunStatus::completed)
+    if (result.status != orchestrator::RunStatus::completed) {
       draining_ = true;
-    else if (!death)
+      // A remote lane's failure says where, as a death does (a lost contact names only the
+      // components); a run the death ended says it already.
+      const std::string at = " (lane " + std::to_string(number_) + host_->where() + ")";
+      if (!host_->where().empty() && !result.reason.ends_with(at)) result.reason += at;
+    } else if (!death) {
       death_streak_ = 0;
+    }
     ended.emplace_back(key.run, std::move(result));
   }
   if (death) {
@@ -114,15 +122,21 @@ std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
   }
   if (draining_ && active_.empty()) {
     stop();
-    if (host_->gone()) {
-      spdlog::warn("lane {}{}: retired, its worker is gone", number_, host_->where());
-      retired_ = true;
-    } else {
-      spdlog::info("lane {}{}: restarting its processes", number_, host_->where());
-      launch();
-    }
+    restart_when_answering();
   }
   return ended;
+}
+
+void Lane::restart_when_answering() {
+  if (host_->gone()) {
+    spdlog::warn("lane {}{}: retired, its worker is gone", number_, host_->where());
+    retired_ = true;
+  } else if (host_->answering()) {
+    spdlog::info("lane {}{}: restarting its processes", number_, host_->where());
+    launch();
+  }
+  // Else a worker out of contact (a partition): runs given to it now would only fail too, so the
+  // lane waits, taking none, until the worker answers again or counts as gone.
 }
 
 }  // namespace indisim::batch

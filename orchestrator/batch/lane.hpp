@@ -7,7 +7,8 @@
 // Isolation: each incarnation of a lane draws its own session id, so lanes never see each other's
 // traffic and a restarted lane never sees samples of its previous processes.
 // Faults: a component that dies (or a worker that falls silent) fails every run active on the
-// lane with the reason; the lane is then restarted, or retired when its worker is gone. A run that
+// lane with the reason; the lane is then restarted, or retired when its worker is gone (a worker
+// out of contact is waited for until it answers again or counts as gone). A run that
 // fails otherwise (timeout, hang, integrator error) stops new runs from entering the lane until its
 // active runs ended; then the lane is restarted, so a hung process never takes more than the runs
 // it held. `death_streak()` counts restarts caused by dead components since the lane last
@@ -49,6 +50,9 @@ class LaneHost {
   virtual void stop() = 0;
   /// True when no component can ever start here again (the worker is gone).
   virtual bool gone() const = 0;
+  /// False while the host is out of contact without being gone yet (a worker not heard for a
+  /// while): a lane started now could not reach its components.
+  virtual bool answering() const = 0;
   /// Where the lane runs, for messages ("" here, " on worker HOST").
   virtual std::string where() const = 0;
 };
@@ -62,6 +66,7 @@ class LocalHost final : public LaneHost {
   std::optional<std::string> check() override;
   void stop() override;
   bool gone() const override { return false; }
+  bool answering() const override { return true; }
   std::string where() const override { return ""; }
 
  private:
@@ -99,6 +104,9 @@ class Lane {
 
  private:
   void launch();
+  /// After stop(): retires the lane when its host is gone, launches it again when the host
+  /// answers, else leaves it stopped for a later poll.
+  void restart_when_answering();
 
   int number_;
   LaneOptions options_;

@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -16,11 +18,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// SQLite's message for the last failure on `db`, with the system's reason when a file operation
+// failed ("database or disk is full (No space left on device)"), so that a full disk or an I/O
+// error reads as one.
+std::string last_error(sqlite3* db) {
+  std::string message = sqlite3_errmsg(db);
+  const int code = sqlite3_errcode(db);
+  const int system_error = sqlite3_system_errno(db);
+  if ((code == SQLITE_FULL || code == SQLITE_IOERR || code == SQLITE_CANTOPEN) && system_error != 0)
+    message += std::string(" (") + std::strerror(system_error) + ")";
+  return message;
+}
+
+// "result store FILE: MESSAGE": every failure names the file it concerns.
+[[noreturn]] void fail_on(sqlite3* db, const std::string& message) {
+  const char* file = sqlite3_db_filename(db, "main");
+  throw std::runtime_error(std::string("result store ") + (file != nullptr ? file : "") + ": " +
+                           message);
+}
+
 // A prepared statement that finalises itself; every step's result is checked.
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) fail("prepare");
+    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) fail();
   }
   ~Statement() { sqlite3_finalize(statement_); }
   Statement(const Statement&) = delete;
@@ -41,7 +62,7 @@ class Statement {
   bool step() {
     const int result = sqlite3_step(statement_);
     if (result == SQLITE_ROW) return true;
-    if (result != SQLITE_DONE) fail("step");
+    if (result != SQLITE_DONE) fail();
     return false;
   }
   void reset() {
@@ -61,12 +82,10 @@ class Statement {
 
  private:
   Statement& check(int result) {
-    if (result != SQLITE_OK) fail("bind");
+    if (result != SQLITE_OK) fail();
     return *this;
   }
-  [[noreturn]] void fail(const char* what) const {
-    throw std::runtime_error(std::string("result store ") + what + ": " + sqlite3_errmsg(db_));
-  }
+  [[noreturn]] void fail() const { fail_on(db_, last_error(db_)); }
   sqlite3* db_;
   sqlite3_stmt* statement_ = nullptr;
 };
@@ -94,20 +113,37 @@ std::string ResultStore::damage(const fs::path& directory) {
   if (fs::file_size(file, error) == 0 || error) return "it is empty";
   sqlite3* db = nullptr;
   std::string why;
-  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    why = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
-  } else {
-    // A file that is no database fails here ("file is not a database"), not at open.
+  // The first column of the first row of `sql`, or "" with `why` set.
+  const auto first_value = [&](const char* sql) {
     sqlite3_stmt* query = nullptr;
-    const char* sql = "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'runs'";
-    if (sqlite3_prepare_v2(db, sql, -1, &query, nullptr) != SQLITE_OK) {
-      why = sqlite3_errmsg(db);
-    } else if (sqlite3_step(query) != SQLITE_ROW) {
-      why = sqlite3_errmsg(db);
-    } else if (sqlite3_column_int(query, 0) != 1) {
-      why = "it has no result store schema (no table runs)";
+    std::string value;
+    if (sqlite3_prepare_v2(db, sql, -1, &query, nullptr) != SQLITE_OK ||
+        sqlite3_step(query) != SQLITE_ROW) {
+      why = last_error(db);
+    } else if (const auto* text = sqlite3_column_text(query, 0); text != nullptr) {
+      value = reinterpret_cast<const char*>(text);
     }
     sqlite3_finalize(query);
+    return value;
+  };
+  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    why = db != nullptr ? last_error(db) : "out of memory";
+  } else {
+    // A file that is no database fails here ("file is not a database"), not at open; a store cut
+    // short or overwritten in the middle usually still has its schema on the first page and shows
+    // only in the integrity check, which reads every page.
+    const std::string tables =
+        first_value("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'runs'");
+    if (why.empty() && tables != "1") why = "it has no result store schema (no table runs)";
+    if (why.empty()) {
+      const std::string integrity = first_value("PRAGMA integrity_check(1)");
+      if (why.empty() && integrity != "ok") {
+        // Its first finding, on one line ("*** in database main ***\nPage 2: ...").
+        std::string finding = integrity;
+        std::replace(finding.begin(), finding.end(), '\n', ' ');
+        why = "it fails the integrity check: " + finding;
+      }
+    }
   }
   sqlite3_close(db);
   return why;
@@ -143,12 +179,8 @@ ResultStore::~ResultStore() {
 }
 
 void ResultStore::execute(const std::string& sql) const {
-  char* error = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error != nullptr ? error : "unknown error";
-    sqlite3_free(error);
-    throw std::runtime_error("result store: " + message);
-  }
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK)
+    fail_on(db_, last_error(db_));
 }
 
 std::optional<std::string> ResultStore::meta(const std::string& key) const {
@@ -216,12 +248,17 @@ void ResultStore::insert(const StoredRun& run) {
                  run.metrics);
     insert_pairs("INSERT INTO run_diagnostics(run_id, position, name, value) VALUES(?, ?, ?, ?)",
                  run.diagnostics);
-  } catch (...) {
-    execute("ROLLBACK TO insert_run");
+    // The commit of a row of its own: where a full disk shows (the WAL grows only now).
     execute("RELEASE insert_run");
+  } catch (...) {
+    // After SQLITE_FULL or an I/O error SQLite may have rolled the whole transaction back
+    // already, savepoint included: then there is nothing left to undo, and the error to report is
+    // the one caught, not that of a rollback.
+    if (sqlite3_get_autocommit(db_) == 0) {
+      sqlite3_exec(db_, "ROLLBACK TO insert_run; RELEASE insert_run", nullptr, nullptr, nullptr);
+    }
     throw;
   }
-  execute("RELEASE insert_run");
 }
 
 void ResultStore::insert_all(const std::vector<StoredRun>& runs) {
@@ -229,7 +266,7 @@ void ResultStore::insert_all(const std::vector<StoredRun>& runs) {
   try {
     for (const auto& run : runs) insert(run);
   } catch (...) {
-    execute("ROLLBACK");
+    if (sqlite3_get_autocommit(db_) == 0) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
   execute("COMMIT");

@@ -58,8 +58,9 @@ class ResultStore {
   /// True when `directory` holds a result store file.
   static bool exists(const std::filesystem::path& directory);
   /// Why the store file in `directory` cannot be continued ("" when it can): it is not an SQLite
-  /// database (empty, truncated, another file) or has no result store schema. Opens it read-only,
-  /// so a damaged store is never overwritten.
+  /// database (empty, another file), has no result store schema, or fails SQLite's integrity
+  /// check (truncated, overwritten in the middle). Opens it read-only, so a damaged store is never
+  /// overwritten.
   static std::string damage(const std::filesystem::path& directory);
 
   std::optional<std::string> meta(const std::string& key) const;
@@ -68,7 +69,9 @@ class ResultStore {
   std::map<std::string, std::string> meta_with_prefix(const std::string& prefix) const;
   /// Run indices that have a row.
   std::set<std::uint64_t> indices() const;
-  /// Commits one row durably. Throws when the run index already has a row.
+  /// Commits one row durably, or nothing: throws, naming the file and the reason (a full disk:
+  /// "database or disk is full (No space left on device)"), when it cannot, and when the run index
+  /// already has a row.
   void insert(const StoredRun& run);
   /// Commits `runs` in one durable transaction, all or none (a merge of many rows pays one sync,
   /// not one per row). Throws when a run index already has a row.

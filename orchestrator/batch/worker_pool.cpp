@@ -63,6 +63,12 @@ bool WorkerPool::gone(std::uint32_t worker) const {
   return gone_locked(worker);
 }
 
+bool WorkerPool::answering(std::uint32_t worker) const {
+  std::lock_guard lock(mutex_);
+  const auto found = offers_.find(worker);
+  return !gone_locked(worker) && Clock::now() - found->second.when <= 2 * kWorkerHeartbeat;
+}
+
 std::vector<WorkerPool::Worker> WorkerPool::wait_for(int count, double timeout_s,
                                                      const std::function<bool()>& interrupted) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);

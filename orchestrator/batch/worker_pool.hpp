@@ -50,6 +50,8 @@ class WorkerPool {
   std::optional<std::string> lost(std::uint32_t worker, std::uint32_t lane, std::uint32_t session);
   /// True when `worker` fell silent or serves another batch.
   bool gone(std::uint32_t worker) const;
+  /// True when `worker` was heard within the last two of its heartbeats and serves no other batch.
+  bool answering(std::uint32_t worker) const;
 
  private:
   struct Heard {
@@ -85,6 +87,7 @@ class RemoteHost final : public LaneHost {
   std::optional<std::string> check() override;
   void stop() override;
   bool gone() const override { return pool_.gone(worker_.id); }
+  bool answering() const override { return pool_.answering(worker_.id); }
   std::string where() const override;
 
  private:

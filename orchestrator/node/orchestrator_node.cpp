@@ -8,6 +8,7 @@
 
 #include "common/component_names.hpp"
 #include "common/dds/run_messages.hpp"
+#include "common/output_file.hpp"
 #include "orchestrator/row_assembler.hpp"
 #include "orchestrator/run_watchdog.hpp"
 
@@ -178,6 +179,9 @@ void OrchestratorNode::take(const Frames& frames, const Origin& origin, Add add)
       if (!fitted) continue;
       if (!*fitted) ++run->out_of_order;
       complete_rows(*run);
+    } catch (const OutputError& error) {
+      run->result.output_failed = true;
+      finish(*run, RunStatus::failed, error.what());
     } catch (const std::exception& error) {
       // Assembling, scoring or writing a row failed (a trace write, a frame that does not fit the
       // layout): the run ends failed with the message instead of the exception leaving the DDS
@@ -423,6 +427,10 @@ void OrchestratorNode::finish(ActiveRun& run, RunStatus status, const std::strin
   r.controller = run.rows.last_diagnostics();
   try {
     run.rows.close_trace();
+  } catch (const OutputError& error) {
+    r.status = RunStatus::failed;
+    r.reason = error.what();
+    r.output_failed = true;
   } catch (const std::exception& error) {
     r.status = RunStatus::failed;
     r.reason = error.what();

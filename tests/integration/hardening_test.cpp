@@ -66,23 +66,42 @@ fs::path write_small_batch(const TempDir& dir) {
   return file;
 }
 
-// --resume on a result store that exists but is empty (truncated to 0 bytes) or is no store at
-// all is refused (exit 2, nothing run) and the file is left as it was, instead of being taken for
-// a new batch and every run repeated.
-TEST(Hardening, ResumeOfAnEmptyOrForeignResultStoreIsRefusedAndLeavesIt) {
-  for (const std::string& content : {std::string(), std::string("not a database\n")}) {
-    TempDir dir;
+// --resume on a result store that exists but is empty (truncated to 0 bytes), is cut in the
+// middle, has a page overwritten, or is no store at all is refused (exit 2, nothing run, naming
+// the file) and the file is left as it was, instead of being taken for a new batch, continued
+// over missing rows or written into. The damaged stores are made from a real one of two runs.
+TEST(Hardening, ResumeOfADamagedOrForeignResultStoreIsRefusedAndLeavesIt) {
+  TempDir dir;
+  const fs::path batch_file = write_small_batch(dir);
+  const auto made =
+      run_indisim({"batch", batch_file.string(), "--out", (dir / "whole").string(), "--lanes", "1"},
+                  dir.path(), 120);
+  ASSERT_EQ(made.exit_code, 0) << made.standard_error;
+  const std::string whole = read_text(dir / "whole" / "results.sqlite");
+  ASSERT_GE(whole.size(), 4u * 4096) << "a store of several pages";
+  // SQLite's pages are 4096 bytes; page 1 holds the schema, so the damage lies beyond it.
+  std::string overwritten = whole;
+  std::fill_n(overwritten.begin() + 4096, 4096, '\xa5');
+  const std::map<std::string, std::string> damaged{
+      {"empty", ""},
+      {"cut in the middle", whole.substr(0, whole.size() / 2)},
+      {"page 2 overwritten", overwritten},
+      {"no database", "not a database\n"}};
+  for (const auto& [what, content] : damaged) {
     const fs::path out = dir / "out";
+    fs::remove_all(out);
     fs::create_directories(out);
-    std::ofstream(out / "results.sqlite") << content;
-    const auto batch =
-        run_indisim({"batch", write_small_batch(dir).string(), "--out", out.string(), "--resume"},
-                    dir.path(), 120);
-    EXPECT_EQ(batch.exit_code, 2) << batch.standard_error;
+    std::ofstream(out / "results.sqlite", std::ios::binary) << content;
+    const auto batch = run_indisim(
+        {"batch", batch_file.string(), "--out", out.string(), "--resume"}, dir.path(), 120);
+    EXPECT_EQ(batch.exit_code, 2) << what << ": " << batch.standard_error;
     EXPECT_NE(batch.standard_error.find("results.sqlite"), std::string::npos)
-        << batch.standard_error;
-    EXPECT_TRUE(read_text(out / "results.sqlite") == content) << "the store was overwritten";
-    EXPECT_FALSE(fs::exists(out / "results.csv"));
+        << what << ": " << batch.standard_error;
+    EXPECT_NE(batch.standard_error.find("is not a result store that can be continued"),
+              std::string::npos)
+        << what << ": " << batch.standard_error;
+    EXPECT_TRUE(read_text(out / "results.sqlite") == content) << what << ": the store was changed";
+    EXPECT_FALSE(fs::exists(out / "results.csv")) << what;
   }
 }
 
@@ -375,29 +394,6 @@ TEST(Hardening, LostPacketsChangeNoNumber) {
   }
 }
 
-// A small tmpfs of its own (needs root, as the test suite runs; skipped otherwise), unmounted and
-// removed with the directory.
-class SmallDisk {
- public:
-  SmallDisk(const TempDir& dir, const std::string& size) : path_(dir / "disk") {
-    fs::create_directories(path_);
-    const std::string command =
-        "mount -t tmpfs -o size=" + size + " tmpfs " + path_.string() + " 2>/dev/null";
-    mounted_ = std::system(command.c_str()) == 0;
-  }
-  ~SmallDisk() {
-    if (mounted_) std::system(("umount " + path_.string()).c_str());
-  }
-  SmallDisk(const SmallDisk&) = delete;
-  SmallDisk& operator=(const SmallDisk&) = delete;
-  bool mounted() const { return mounted_; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-  bool mounted_ = false;
-};
-
 // No output is left empty or cut short behind a completed-looking run: every regular file in
 // `dir` (logs aside) is non-empty and no temporary is left.
 void expect_no_partial_outputs(const fs::path& dir) {
@@ -441,12 +437,7 @@ TEST(Hardening, OutputOnAFullDiskIsExit1WithPathAndReason) {
   SmallDisk disk(dir, "64k");
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
   fs::create_directories(disk.path() / "run" / "logs");
-  {
-    std::ofstream filler(disk.path() / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (filler.write(block.data(), block.size())) {
-    }
-  }
+  disk.fill();
   const auto run = run_indisim({"run", scenario_path("linear_siso"), "--out",
                                 (disk.path() / "run").string(), "--mode", "inprocess"},
                                dir.path(), 60);
@@ -465,12 +456,7 @@ TEST(Hardening, AnalyzeCsvOnAFullDiskIsExit1WithPathAndReason) {
   TempDir dir;
   SmallDisk disk(dir, "64k");
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
-  {
-    std::ofstream filler(disk.path() / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (filler.write(block.data(), block.size())) {
-    }
-  }
+  disk.fill();
   const fs::path csv = disk.path() / "curves.csv";
   const auto run = run_indisim({"analyze", "curves", "--figure", "open-loop", "--points", "2000",
                                 "--out", csv.string(), "--no-plot"},

@@ -390,4 +390,35 @@ inline std::set<std::string> leftover_shared_memory(const std::set<std::string>&
   return out;
 }
 
+/// A small tmpfs of its own in `dir` (needs root, as the test suite runs; `mounted()` false
+/// otherwise), unmounted on destruction, before the directory is removed.
+class SmallDisk {
+ public:
+  SmallDisk(const TempDir& dir, const std::string& size) : path_(dir / "disk") {
+    fs::create_directories(path_);
+    const std::string command =
+        "mount -t tmpfs -o size=" + size + " tmpfs " + path_.string() + " 2>/dev/null";
+    mounted_ = std::system(command.c_str()) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) std::system(("umount " + path_.string()).c_str());
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool mounted() const { return mounted_; }
+  const fs::path& path() const { return path_; }
+  /// Fills the disk to the last block with the file `filler` (removing it frees the space again).
+  void fill() const {
+    std::ofstream out(path_ / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (out.write(block.data(), block.size())) {
+    }
+  }
+  void free_space() const { fs::remove(path_ / "filler"); }
+
+ private:
+  fs::path path_;
+  bool mounted_ = false;
+};
+
 }  // namespace indisim::test

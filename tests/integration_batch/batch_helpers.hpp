@@ -58,12 +58,15 @@ inline std::size_t stored_rows(const fs::path& dir) {
 }
 
 // A batch of the linear demo (seed 000 section III) in `dir`: 5 gains x `samples` Monte Carlo
-// samples of the actuator bandwidth and the sensor noise (so every run's seed matters).
-inline fs::path write_batch(const fs::path& dir, int samples, double duration_s) {
+// samples of the actuator bandwidth and the sensor noise (so every run's seed matters);
+// `extra_set`: more "KEY: VALUE" entries of its `set`.
+inline fs::path write_batch(const fs::path& dir, int samples, double duration_s,
+                            const std::string& extra_set = "") {
   const fs::path file = dir / "batch.yaml";
   std::ofstream(file) << "base: " << scenario_path("linear_siso") << "\n"
                       << "seed: 7\n"
-                      << "set: { duration_s: " << duration_s << " }\n"
+                      << "set: { duration_s: " << duration_s
+                      << (extra_set.empty() ? "" : ", " + extra_set) << " }\n"
                       << "sweep: { controller.K_x: [3, 5, 7, 9, 12] }\n"
                       << "monte_carlo:\n  samples: " << samples << "\n"
                       << "  vary: { plant.actuator.K_u: { uniform: [10.0, 16.0] },"

@@ -2,6 +2,7 @@
 // alone, a killed batch resumes to every run exactly once, a killed component fails only its run,
 // bad input exits 2; the report's tables and plots.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <fstream>
@@ -102,6 +103,68 @@ TEST(Batch, ResumeAfterSigkillStoresEveryRunOnceWithTheSameScores) {
   const auto indices = batch::ResultStore(out).indices();
   EXPECT_EQ(indices.size(), 40u);
   EXPECT_EQ(*indices.rbegin(), 39u);
+  EXPECT_EQ(stable_rows(out / "results.csv"), expected);
+}
+
+// SQLite's own verdict on the store in `dir` ("ok" when consistent), read-only.
+std::string integrity_of(const fs::path& dir) {
+  sqlite3* db = nullptr;
+  std::string verdict = "cannot open";
+  if (sqlite3_open_v2((dir / "results.sqlite").c_str(), &db, SQLITE_OPEN_READONLY, nullptr) ==
+      SQLITE_OK) {
+    sqlite3_stmt* query = nullptr;
+    if (sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &query, nullptr) == SQLITE_OK &&
+        sqlite3_step(query) == SQLITE_ROW) {
+      verdict = reinterpret_cast<const char*>(sqlite3_column_text(query, 0));
+    } else {
+      verdict = sqlite3_errmsg(db);
+    }
+    sqlite3_finalize(query);
+  }
+  sqlite3_close(db);
+  return verdict;
+}
+
+// A batch whose store and kept traces are on a small disk that fills up mid-batch stops (exit 1)
+// naming what it could not write and the system's reason, instead of going on or storing runs as
+// failed that never failed; the store passes SQLite's integrity check; once the space is back,
+// --resume runs every run without a row once, and the rows equal those of an uninterrupted batch
+// (so no half row and no row of a run whose outputs were lost was kept).
+TEST(Batch, FullDiskStopsTheBatchAndResumeCompletesItOnceSpaceIsBack) {
+  TempDir dir;
+  SmallDisk disk(dir, "2m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
+  // A fresh lane's first run may wait longer than the default 4 s for its processes on a loaded
+  // machine; the test is about the disk.
+  const auto file = write_batch(dir.path(), 2, 2.0, "timeouts.ready_s: 30");  // 10 runs
+  const auto reference = run_batch(file, dir / "reference", {"--lanes", "2"}, dir / "logr");
+  ASSERT_EQ(reference.exit_code, 0) << reference.standard_error;
+  const auto expected = stable_rows(dir / "reference" / "results.csv");
+  ASSERT_EQ(expected.size(), 10u);
+
+  const fs::path out = disk.path() / "out";
+  fs::create_directories(dir / "log");
+  IndisimProcess batch(
+      {"batch", file.string(), "--out", out.string(), "--lanes", "1", "--keep-traces", "all"},
+      dir / "log");
+  ASSERT_TRUE(wait_until([&] { return stored_rows(out) >= 2 || !batch.running(); }, 120));
+  ASSERT_TRUE(batch.running()) << "the batch ended before the disk was full";
+  disk.fill();
+  EXPECT_EQ(batch.wait(60), 1) << batch.standard_error();
+  const std::string error = batch.standard_error();
+  EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+  EXPECT_NE(error.find(out.string()), std::string::npos) << "names the file: " << error;
+  EXPECT_NE(error.find("--resume"), std::string::npos) << error;
+  EXPECT_EQ(integrity_of(out), "ok");
+  const std::size_t stored = stored_rows(out);
+  EXPECT_GE(stored, 2u);
+  EXPECT_LT(stored, 10u) << "the batch went on after the disk was full";
+
+  disk.free_space();
+  const auto resumed = run_batch(file, out, {"--lanes", "1", "--resume"}, dir / "logf");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.standard_error;
+  EXPECT_EQ(integrity_of(out), "ok");
+  EXPECT_EQ(batch::ResultStore(out).indices().size(), 10u);
   EXPECT_EQ(stable_rows(out / "results.csv"), expected);
 }
 

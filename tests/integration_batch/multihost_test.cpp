@@ -6,6 +6,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 #include "batch_helpers.hpp"
@@ -66,6 +67,11 @@ class Hosts {
 
   const std::string& skip_reason() const { return skip_reason_; }
   const std::string& hub() const { return names_.front(); }
+  /// Takes the hub's end of worker k's veth pair down (both directions cut) or up again.
+  bool set_link(int k, bool up) const {
+    return shell("ip -n " + hub() + " link set ixh" + tag_ + "v" + std::to_string(k) +
+                 (up ? " up" : " down")) == 0;
+  }
   const std::string& worker(int k) const { return names_.at(k + 1); }
   static std::string hub_address(int k) { return "10.213." + std::to_string(k) + ".1"; }
   static std::string worker_address(int k) { return "10.213." + std::to_string(k) + ".2"; }
@@ -106,6 +112,13 @@ const std::vector<std::string> kOwnSharedMemory{
     "/usr/bin/unshare", "--mount", "--",
     "/bin/sh",          "-c",      "mount -t tmpfs tmpfs /dev/shm && exec \"$0\" \"$@\""};
 
+// Why kOwnSharedMemory cannot work here ("" when it can).
+std::string why_no_own_shared_memory() {
+  return shell("/usr/bin/unshare --mount -- /bin/sh -c 'mount -t tmpfs tmpfs /dev/shm'") == 0
+             ? ""
+             : "needs unshare (util-linux) and mount to give a worker its own /dev/shm";
+}
+
 std::unique_ptr<IndisimProcess> start_worker(const Hosts& hosts, int k, const fs::path& dir,
                                              const std::vector<std::string>& discovery,
                                              const std::vector<std::string>& launcher = {}) {
@@ -119,12 +132,34 @@ std::unique_ptr<IndisimProcess> start_worker(const Hosts& hosts, int k, const fs
   return std::make_unique<IndisimProcess>(arguments, log, launcher);
 }
 
+// Workers 0 to count - 1, each with a /dev/shm of its own and knowing only the hub's address.
+std::vector<std::unique_ptr<IndisimProcess>> start_isolated_workers(const Hosts& hosts, int count,
+                                                                    const fs::path& dir) {
+  std::vector<std::unique_ptr<IndisimProcess>> workers;
+  for (int k = 0; k < count; ++k) {
+    workers.push_back(
+        start_worker(hosts, k, dir, {"--peers", Hosts::hub_address(k)}, kOwnSharedMemory));
+  }
+  return workers;
+}
+
 Completed run_hub_batch(const Hosts& hosts, const fs::path& file, const fs::path& out,
                         std::vector<std::string> extra, const fs::path& log,
                         double timeout_s = 300) {
   extra.insert(extra.end(), {"--domain", std::to_string(own_domain())});
   InNamespace inside(hosts.hub());
   return run_batch(file, out, extra, log, timeout_s);
+}
+
+// `indisim batch ARGS... --domain D` started in the hub namespace, its output in `log`.
+std::unique_ptr<IndisimProcess> start_hub_batch(const Hosts& hosts,
+                                                std::vector<std::string> arguments,
+                                                const fs::path& log) {
+  arguments.insert(arguments.begin(), "batch");
+  arguments.insert(arguments.end(), {"--domain", std::to_string(own_domain())});
+  fs::create_directories(log);
+  InNamespace inside(hosts.hub());
+  return std::make_unique<IndisimProcess>(arguments, log);
 }
 
 // SIGINT ends a worker cleanly (exit 130) after it stopped its lanes' processes.
@@ -146,17 +181,12 @@ std::map<std::string, Row> single_host_rows(const fs::path& file, const fs::path
 TEST(MultiHost, WorkersFoundThroughInitialPeersGiveTheRowsOfOneHost) {
   Hosts hosts(2);
   if (!hosts.skip_reason().empty()) GTEST_SKIP() << hosts.skip_reason();
-  if (shell("/usr/bin/unshare --mount -- /bin/sh -c 'mount -t tmpfs tmpfs /dev/shm'") != 0)
-    GTEST_SKIP() << "needs unshare (util-linux) and mount to give a worker its own /dev/shm";
+  if (const auto why = why_no_own_shared_memory(); !why.empty()) GTEST_SKIP() << why;
   TempDir dir;
   const auto file = write_batch(dir.path(), 2, 2.0);  // 10 runs
   const auto expected = single_host_rows(file, dir.path());
   ASSERT_EQ(expected.size(), 10u);
-  std::vector<std::unique_ptr<IndisimProcess>> workers;
-  for (int k = 0; k < 2; ++k) {
-    workers.push_back(
-        start_worker(hosts, k, dir.path(), {"--peers", Hosts::hub_address(k)}, kOwnSharedMemory));
-  }
+  const auto workers = start_isolated_workers(hosts, 2, dir.path());
   const auto result =
       run_hub_batch(hosts, file, dir / "multi",
                     {"--lanes", "0", "--workers", "2", "--runs-per-lane", "4", "--peers",
@@ -210,16 +240,10 @@ TEST(MultiHost, DeadRemoteComponentOrWorkerFailsOnlyItsRun) {
   const auto file = write_batch(dir.path(), 4, 40.0);  // 20 runs of 4000 steps
   auto worker = start_worker(hosts, 0, dir.path(), {"--peers", Hosts::hub_address(0)});
   const fs::path out = dir / "out";
-  fs::create_directories(dir / "log");
-  std::unique_ptr<IndisimProcess> batch;
-  {
-    InNamespace inside(hosts.hub());
-    batch = std::make_unique<IndisimProcess>(
-        std::vector<std::string>{"batch", file.string(), "--out", out.string(), "--lanes", "1",
-                                 "--workers", "1", "--peers", Hosts::worker_address(0), "--domain",
-                                 std::to_string(own_domain())},
-        dir / "log");
-  }
+  const auto batch = start_hub_batch(hosts,
+                                     {file.string(), "--out", out.string(), "--lanes", "1",
+                                      "--workers", "1", "--peers", Hosts::worker_address(0)},
+                                     dir / "log");
   auto wait_rows = [&](std::size_t count) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (stored_rows(out) < count && batch->running() &&
@@ -250,6 +274,90 @@ TEST(MultiHost, DeadRemoteComponentOrWorkerFailsOnlyItsRun) {
   EXPECT_GE(worker_losses, 1);
   EXPECT_LE(worker_losses, 2) << "only the runs that entered the dead worker's lane fail";
   EXPECT_GE(rows.size() - plant_deaths - worker_losses, 16u);
+}
+
+// The id a worker printed when it started ("worker 1a2b3c4d on HOST offers ..."), "" before.
+std::string worker_id(const IndisimProcess& worker) {
+  const std::string log = worker.standard_output() + worker.standard_error();
+  const auto at = log.find("worker ");
+  return at == std::string::npos ? "" : log.substr(at + 7, 8);
+}
+
+// Stored rows of runs that did not complete.
+std::size_t failed_stored(const fs::path& out) {
+  if (!batch::ResultStore::exists(out)) return 0;
+  const auto rows = batch::ResultStore(out).rows();
+  return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const auto& row) {
+    return row.status != orchestrator::RunStatus::completed;
+  }));
+}
+
+// A batch over two workers with a lane each (timeouts.heartbeat_s 1.5 s, each worker with its own
+// /dev/shm, so the veth pair carries all its traffic): a partition of worker 0's link for 0.5 s,
+// shorter than every timeout, passes unnoticed; one of worker 1's link for 3 s, longer than the
+// heartbeat timeout and the 2 s after which a silent worker is gone, fails the run that worker
+// held and no other, with a reason naming the worker and the lost contact. Worker 0 completes every
+// other run, each row equal to the single-host batch's, and the batch exits 0 (every run has its
+// row). Both workers outlive the batch: the cut one stopped its lane when the batch fell silent.
+TEST(MultiHost, PartitionShorterThanTheTimeoutsPassesAndALongerOneFailsOnlyTheRunInFlight) {
+  Hosts hosts(2);
+  if (!hosts.skip_reason().empty()) GTEST_SKIP() << hosts.skip_reason();
+  if (const auto why = why_no_own_shared_memory(); !why.empty()) GTEST_SKIP() << why;
+  TempDir dir;
+  // ready_s: a fresh lane's processes may take longer than the default 4 s on a loaded machine.
+  const auto file = write_batch(dir.path(), 4, 2.0,
+                                "timeouts.heartbeat_s: 1.5, timeouts.ready_s: 30");  // 20 runs
+  const auto expected = single_host_rows(file, dir.path());
+  ASSERT_EQ(expected.size(), 20u);
+  const auto workers = start_isolated_workers(hosts, 2, dir.path());
+  const fs::path out = dir / "out";
+  const auto batch =
+      start_hub_batch(hosts,
+                      {file.string(), "--out", out.string(), "--lanes", "0", "--workers", "2",
+                       "--peers", Hosts::worker_address(0) + "," + Hosts::worker_address(1)},
+                      dir / "log");
+  const auto rows_reach = [&](std::size_t count) {
+    return wait_until([&] { return stored_rows(out) >= count || !batch->running(); }, 120);
+  };
+  ASSERT_TRUE(rows_reach(2));
+  ASSERT_TRUE(hosts.set_link(0, false));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(hosts.set_link(0, true));
+  ASSERT_TRUE(rows_reach(8));
+  ASSERT_TRUE(batch->running()) << "the batch ended before the long partition";
+  EXPECT_EQ(failed_stored(out), 0u) << "the short partition failed a run";
+  const auto cut = std::chrono::steady_clock::now();
+  ASSERT_TRUE(hosts.set_link(1, false));
+  // Reported, not asserted (docs/reliability.md): from the cut to the failed run's row.
+  const bool detected = wait_until([&] { return failed_stored(out) > 0; }, 10);
+  std::printf("partition of worker 1 detected after %.2f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count());
+  std::this_thread::sleep_until(cut + std::chrono::seconds(3));
+  ASSERT_TRUE(hosts.set_link(1, true));
+  EXPECT_TRUE(detected);
+  ASSERT_EQ(batch->wait(300), 0) << batch->standard_error();
+
+  const auto rows = stable_rows(out / "results.csv");
+  ASSERT_EQ(rows.size(), 20u);
+  const std::string cut_worker = worker_id(*workers[1]);
+  ASSERT_EQ(cut_worker.size(), 8u) << workers[1]->standard_output();
+  int failed = 0;
+  for (const auto& [run_id, row] : rows) {
+    if (row.at("status") == "completed") {
+      for (const auto& [column, value] : expected.at(run_id))
+        EXPECT_EQ(row.at(column), value) << "run " << run_id << " " << column;
+      continue;
+    }
+    ++failed;
+    const std::string& reason = row.at("reason");
+    std::printf("run %s failed: %s\n", run_id.c_str(), reason.c_str());
+    EXPECT_NE(reason.find(cut_worker), std::string::npos) << "names the cut worker: " << reason;
+    EXPECT_TRUE(reason.find("contact lost") != std::string::npos ||
+                reason.find("stopped answering") != std::string::npos)
+        << reason;
+  }
+  EXPECT_EQ(failed, 1) << "only the run in flight on the cut worker fails";
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(stop_worker(*workers[k]), 130) << k;
 }
 
 // Bad discovery values exit 2 with the reason, before anything runs.
