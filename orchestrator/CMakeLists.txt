@@ -23,6 +23,7 @@ target_link_libraries(indisim_component_builders PUBLIC
 # run watchdog, the orchestrator node, the run driver, and the CLI that only parses options.
 add_library(indisim_orchestrator STATIC
   node/orchestrator_node.cpp
+  in_process_components.cpp
   node_driver.cpp
   process_supervisor.cpp
   row_assembler.cpp

@@ -15,61 +15,16 @@
 #include "common/component_names.hpp"
 #include "common/dds/participant.hpp"
 #include "common/output_file.hpp"
-#include "controller/node/controller_node.hpp"
 #include "orchestrator/component_builders.hpp"
 #include "orchestrator/exit_codes.hpp"
+#include "orchestrator/in_process_components.hpp"
 #include "orchestrator/node/orchestrator_node.hpp"
 #include "orchestrator/process_supervisor.hpp"
-#include "plant/node/plant_node.hpp"
 #include "scenario/composition.hpp"
-#include "sensors/node/sensors_node.hpp"
 
 namespace indisim::orchestrator {
 namespace fs = std::filesystem;
 namespace {
-
-dds::NodeOptions with_sleep(dds::NodeOptions options, const std::map<std::string, int>& slow,
-                            const std::string& component) {
-  if (auto found = slow.find(component); found != slow.end()) {
-    options.test_step_sleep_us = found->second;
-  }
-  return options;
-}
-
-// The three component nodes in this process (inprocess mode), over the same topics as processes
-// mode.
-struct InProcessComponents {
-  dds::Participant plant_participant, sensors_participant, controller_participant;
-  std::vector<std::unique_ptr<dds::Node>> nodes;
-
-  InProcessComponents(dds::Dispatcher& dispatcher, const dds::NodeOptions& options,
-                      const std::map<std::string, int>& slow,
-                      const std::vector<std::string>& standby_names)
-      : plant_participant({options.domain, options.session, "plant", true}),
-        sensors_participant({options.domain, options.session, "sensors", true}),
-        controller_participant({options.domain, options.session, "controller", true}) {
-    nodes.push_back(plant::make_plant_node(
-        plant_participant, dispatcher, with_sleep(options, slow, std::string(kPlantComponent))));
-    nodes.push_back(
-        sensors::make_sensors_node(sensors_participant, dispatcher,
-                                   with_sleep(options, slow, std::string(kSensorsComponent))));
-    nodes.push_back(
-        controller::make_controller_node(controller_participant, dispatcher,
-                                         with_sleep(options, slow, std::string(kMainController))));
-    // Standbys share the main controller's participant: in one process a participant per controller
-    // would only add discovery traffic.
-    for (const auto& name : standby_names) {
-      dds::NodeOptions standby = with_sleep(options, slow, controller_component(name));
-      standby.controller_name = name;
-      nodes.push_back(
-          controller::make_controller_node(controller_participant, dispatcher, standby));
-    }
-  }
-  ~InProcessComponents() {
-    // The nodes before the participants they use.
-    nodes.clear();
-  }
-};
 
 // The validated scenario of the run, with the seed it uses recorded in its text.
 std::shared_ptr<scenario::Scenario> validated_scenario(const RunRequest& request) {
@@ -185,7 +140,7 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
     dds::NodeOptions options;
     options.domain = request.domain;
     options.session = session;
-    components = std::make_unique<InProcessComponents>(dispatcher, options, request.test_slow,
+    components = std::make_unique<InProcessComponents>(dispatcher, options, true, request.test_slow,
                                                        scenario->facts.standby_controllers);
   }
   auto participant = std::make_unique<dds::Participant>(

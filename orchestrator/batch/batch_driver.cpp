@@ -173,9 +173,11 @@ bool open_store(ResultStore& store, const BatchSpec& spec, const scenario::Scena
 std::vector<std::unique_ptr<Lane>> make_lanes(const BatchRequest& request, WorkerPool* pool,
                                               const std::vector<WorkerPool::Worker>& workers,
                                               std::size_t pending, const fs::path& logs) {
+  const LaneMode mode =
+      request.lane_mode == "inprocess" ? LaneMode::inprocess : LaneMode::processes;
   std::vector<std::unique_ptr<LaneHost>> hosts;
   for (int i = 0; i < request.lanes; ++i) {
-    hosts.push_back(std::make_unique<LocalHost>(i, request.domain, logs));
+    hosts.push_back(std::make_unique<LocalHost>(i, request.domain, logs, mode));
   }
   for (const auto& worker : workers) {
     for (int slot = 0; slot < worker.lanes; ++slot)
@@ -319,6 +321,12 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
     std::cerr << "indisim: --lanes 0 leaves no lane: give --workers W or at least one lane\n";
     return kExitUsage;
   }
+  if (request.lane_mode == "inprocess" && request.workers > 0) {
+    // A worker starts the processes of its lanes from a lane request, which names no lane mode.
+    std::cerr << "indisim: --lane-mode inprocess runs local lanes only: leave out --workers, or "
+                 "use --lane-mode processes with them\n";
+    return kExitUsage;
+  }
   const BatchSpec spec = load_batch_file(request.batch_file);
   const fs::path batch_out = request.out_dir.empty()
                                  ? fs::path("out") / fs::path(request.batch_file).stem()
@@ -346,10 +354,11 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   for (std::uint64_t index = 0; index < total; ++index) points.push_back(spec.point(index));
   Scenarios scenarios = validate_runs(spec, points, shard);
   if (request.slurm.enabled) {
-    return prepare_slurm_job(request.slurm, request.batch_file, total, batch_out, request.resume,
-                             {"--runs-per-lane", std::to_string(request.runs_per_lane),
-                              "--keep-traces", request.keep_traces},
-                             request.domain);
+    return prepare_slurm_job(
+        request.slurm, request.batch_file, total, batch_out, request.resume,
+        {"--runs-per-lane", std::to_string(request.runs_per_lane), "--lane-mode", request.lane_mode,
+         "--keep-traces", request.keep_traces},
+        request.domain);
   }
 
   orchestrator::clean_stale_shared_memory_at_start();
@@ -398,9 +407,9 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   auto logger = spdlog::basic_logger_mt("batch", (out_dir / "logs" / "batch.log").string(), false);
   spdlog::set_default_logger(logger);
   spdlog::flush_every(std::chrono::seconds(1));
-  spdlog::info("batch {}: {} runs, {} to do, {} local lanes + {} workers, {} runs per lane",
-               request.batch_file, total, pending.size(), request.lanes, workers.size(),
-               request.runs_per_lane);
+  spdlog::info("batch {}: {} runs, {} to do, {} local lanes ({}) + {} workers, {} runs per lane",
+               request.batch_file, total, pending.size(), request.lanes, request.lane_mode,
+               workers.size(), request.runs_per_lane);
 
   std::uint64_t done = done_before.size();
   std::uint64_t failed = 0;

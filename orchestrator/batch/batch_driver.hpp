@@ -17,6 +17,7 @@ struct BatchRequest {
   int workers = 0;      // lanes of this many `indisim node worker` hosts too
   double workers_timeout_s = 30;
   int runs_per_lane = 1;
+  std::string lane_mode = "processes";  // processes | inprocess (lane.hpp, LaneMode)
   bool resume = false;
   std::string keep_traces = "failed";  // none | failed | all
   int domain = 0;

@@ -10,8 +10,11 @@ namespace indisim::batch {
 
 void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uint32_t session,
                            int domain, const std::filesystem::path& log_dir,
-                           const std::string& log_prefix) {
-  for (const std::string component : {"plant", "sensors", "controller"}) {
+                           const std::string& log_prefix, LaneMode mode) {
+  const std::vector<std::string> components =
+      mode == LaneMode::inprocess ? std::vector<std::string>{"lane"}
+                                  : std::vector<std::string>{"plant", "sensors", "controller"};
+  for (const auto& component : components) {
     supervisor.spawn(component,
                      {"node", component, "--session", std::to_string(session), "--domain",
                       std::to_string(domain)},
@@ -22,7 +25,7 @@ void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uin
 void LocalHost::start(std::uint32_t session) {
   supervisor_ = std::make_unique<orchestrator::ProcessSupervisor>();
   spawn_lane_components(*supervisor_, session, domain_, log_dir_,
-                        "lane" + std::to_string(lane_number_));
+                        "lane" + std::to_string(lane_number_), mode_);
 }
 
 std::optional<std::string> LocalHost::check() {

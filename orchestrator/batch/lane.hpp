@@ -2,7 +2,11 @@
 // from run to run, with the orchestrator node that drives up to `runs_per_lane` runs on it at once
 // (keyed by run index, so the processes step several runs per message). The processes are children
 // of the batch (LocalHost) or of a worker on another host (RemoteHost, worker_pool.hpp); the
-// orchestrator node is always in the batch process.
+// orchestrator node is always in the batch process. In-process lanes (LaneMode::inprocess, local
+// only) hold the same three nodes in one child process instead (`indisim node lane`), so each
+// hop is a call within that process rather than a wake-up of another; the orchestrator stays in
+// the batch process, so trace rows, results, faults and the result store take one code path in
+// both modes.
 //
 // Isolation: each incarnation of a lane draws its own session id, so lanes never see each other's
 // traffic and a restarted lane never sees samples of its previous processes.
@@ -31,11 +35,18 @@
 
 namespace indisim::batch {
 
+/// How a lane's components are laid out in processes.
+enum class LaneMode {
+  processes,  // plant, sensors and controller: a process each (`indisim node plant` ...)
+  inprocess,  // the three in one process (`indisim node lane`)
+};
+
 /// Starts a lane's plant, sensors and controller as children of `supervisor`, serving `session`
-/// on `domain`, logging to `log_dir`/`<log_prefix>-<component>.log`.
+/// on `domain`, logging to `log_dir`/`<log_prefix>-<component>.log` (`<log_prefix>-lane.log` for
+/// an in-process lane).
 void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uint32_t session,
                            int domain, const std::filesystem::path& log_dir,
-                           const std::string& log_prefix);
+                           const std::string& log_prefix, LaneMode mode);
 
 /// Where a lane's component processes live.
 class LaneHost {
@@ -60,8 +71,8 @@ class LaneHost {
 /// The components as children of this process.
 class LocalHost final : public LaneHost {
  public:
-  LocalHost(int lane_number, int domain, std::filesystem::path log_dir)
-      : lane_number_(lane_number), domain_(domain), log_dir_(std::move(log_dir)) {}
+  LocalHost(int lane_number, int domain, std::filesystem::path log_dir, LaneMode mode)
+      : lane_number_(lane_number), domain_(domain), log_dir_(std::move(log_dir)), mode_(mode) {}
   void start(std::uint32_t session) override;
   std::optional<std::string> check() override;
   void stop() override;
@@ -73,6 +84,7 @@ class LocalHost final : public LaneHost {
   int lane_number_;
   int domain_;
   std::filesystem::path log_dir_;
+  LaneMode mode_;
   std::unique_ptr<orchestrator::ProcessSupervisor> supervisor_;
 };
 

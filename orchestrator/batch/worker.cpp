@@ -123,7 +123,7 @@ void Worker::step() {
       if (session != 0) {
         slot.supervisor = std::make_unique<orchestrator::ProcessSupervisor>();
         spawn_lane_components(*slot.supervisor, session, options_.domain, options_.log_dir,
-                              "lane" + std::to_string(lane));
+                              "lane" + std::to_string(lane), LaneMode::processes);
         spdlog::info("lane {}: started session {:08x}", lane, session);
         publish_state(lane, session, LANE_RUNNING, "");
       } else {

@@ -32,6 +32,11 @@ void register_batch_command(CLI::App& app, int& exit_code) {
   add_security_option(*command, {"batch", "orchestrator", "plant", "sensors", "controller"});
   command->add_option("--runs-per-lane", options->runs_per_lane, "runs each lane steps at once")
       ->check(CLI::Range(1, 4096));
+  command
+      ->add_option("--lane-mode", options->lane_mode,
+                   "processes (a process per component) | inprocess (a lane's components in one "
+                   "process; local lanes only)")
+      ->check(CLI::IsMember({"processes", "inprocess"}));
   command->add_flag("--resume", options->resume,
                     "continue the batch in --out, running only missing runs");
   command

@@ -1,6 +1,7 @@
 // `indisim node plant|sensors|controller ...`: one component alone (multi-host deployments, the
-// children of `indisim run --mode processes`, hot-plugged controllers); `indisim node worker`: a
-// host offering batch lanes.
+// children of `indisim run --mode processes`, hot-plugged controllers); `indisim node lane`: the
+// three of an in-process batch lane in one process; `indisim node worker`: a host offering batch
+// lanes.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -83,7 +84,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
   CLI::App* node = app.add_subcommand("node", "run one component alone");
   node->footer("Example: indisim node plant --peers 10.0.0.1");
   node->require_subcommand(1);
-  auto add_common = [options](CLI::App* command, const std::string& role) {
+  auto add_common = [options](CLI::App* command, const std::vector<std::string>& roles) {
     command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
     command->add_option("--session", options->session,
                         "serve only this invocation and exit with it (0: serve any)");
@@ -92,16 +93,16 @@ void register_node_command(CLI::App& app, int& exit_code) {
                      "test only: sleep before each output")
         ->check(CLI::NonNegativeNumber);
     add_discovery_options(*command);
-    add_security_option(*command, {role});
+    add_security_option(*command, roles);
   };
   CLI::App* plant = node->add_subcommand("plant", "the plant (vehicle dynamics, command path)");
   plant->footer("Example: indisim node plant --peers 10.0.0.1");
-  add_common(plant, "plant");
+  add_common(plant, {"plant"});
   plant->callback(
       [options, &exit_code] { exit_code = serve(plant::make_plant_node, "plant", *options); });
   CLI::App* sensors = node->add_subcommand("sensors", "the sensor and data-bus emulator");
   sensors->footer("Example: indisim node sensors --peers 10.0.0.1");
-  add_common(sensors, "sensors");
+  add_common(sensors, {"sensors"});
   sensors->callback([options, &exit_code] {
     exit_code = serve(sensors::make_sensors_node, "sensors", *options);
   });
@@ -109,7 +110,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
   controller->footer(
       "Example: indisim node controller --join 3fa9c2d1-0 --name dev --controller-file "
       "my_controller.yaml");
-  add_common(controller, "controller");
+  add_common(controller, {"controller"});
   controller->add_option("--name", options->controller_name,
                          "controller: the `controller` block, or NAME for `controllers.NAME`");
   auto join = std::make_shared<std::string>();
@@ -155,6 +156,17 @@ void register_node_command(CLI::App& app, int& exit_code) {
     exit_code =
         serve(controller::make_controller_node, controller_component(options->controller_name),
               *options, *join_timeout_s, *join);
+  });
+
+  CLI::App* lane = node->add_subcommand(
+      "lane",
+      "plant, sensors and controller in one process, for an orchestrator elsewhere (the in-process "
+      "lanes of indisim batch --lane-mode inprocess)");
+  lane->footer("Example: indisim node lane --session 3fa9c2d1 --domain 0");
+  add_common(lane, {"plant", "sensors", "controller"});
+  lane->callback([options, &exit_code] {
+    install_interrupt_handlers();
+    exit_code = orchestrator::serve_lane(*options, interrupt_signal);
   });
 
   auto worker_options = std::make_shared<batch::WorkerOptions>();

@@ -1,6 +1,6 @@
-// `indisim batch` end to end: lanes and runs per lane do not change results, every row repeats
-// alone, a killed batch resumes to every run exactly once, a killed component fails only its run,
-// bad input exits 2; the report's tables and plots.
+// `indisim batch` end to end: lanes, runs per lane and lane modes do not change results, every row
+// repeats alone, a killed batch resumes to every run exactly once, a killed component (or
+// in-process lane) fails only its run, bad input exits 2; the report's tables and plots.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -168,29 +168,43 @@ TEST(Batch, FullDiskStopsTheBatchAndResumeCompletesItOnceSpaceIsBack) {
   EXPECT_EQ(stable_rows(out / "results.csv"), expected);
 }
 
-// Runs a batch of 5 x `samples` runs of 2000 steps on one lane with `runs_per_lane`, kills the
-// lane's plant once `rows_before` rows are stored, and returns the rows of the finished batch
-// (exit 0), checking that each failed run names the plant's death and kept its trace.
-std::map<std::string, Row> rows_after_killing_the_plant(const TempDir& dir, int samples,
-                                                        const std::string& runs_per_lane,
-                                                        std::size_t rows_before) {
+// Runs a batch of 5 x `samples` runs of 2000 steps on one lane with `runs_per_lane` and
+// `lane_mode`, SIGKILLs the lane's `victim` child (`plant` of a processes lane, the whole `lane` of
+// an in-process one) while a run is in flight once `rows_before` rows are stored, and returns the
+// rows of the finished batch (exit 0), checking that each failed run names the victim's death and
+// kept its trace.
+std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
+                                              const std::string& runs_per_lane,
+                                              std::size_t rows_before, const std::string& lane_mode,
+                                              const std::string& victim) {
   const auto file = write_batch(dir.path(), samples, 20.0);
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
   IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "1",
-                        "--runs-per-lane", runs_per_lane},
+                        "--runs-per-lane", runs_per_lane, "--lane-mode", lane_mode},
                        dir / "log");
-  EXPECT_TRUE(wait_until([&] { return stored_rows(out) >= rows_before || !batch.running(); }, 120));
-  const pid_t plant = child_matching(batch.pid(), "node plant");
-  EXPECT_GT(plant, 0);
-  if (plant <= 0) return {};
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  kill(plant, SIGKILL);
+  // A run in flight has its trace directory (kept only for failed runs once it ends).
+  // The batch removes the directories of completed runs meanwhile: hence the error codes.
+  const auto in_flight = [&] {
+    std::error_code error;
+    for (fs::directory_iterator entry(out / "traces", error), end; !error && entry != end;
+         entry.increment(error)) {
+      if (!fs::exists(entry->path() / "summary.json", error) && !error) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(wait_until(
+      [&] { return (stored_rows(out) >= rows_before && in_flight()) || !batch.running(); }, 120));
+  const pid_t child = child_matching(batch.pid(), "node " + victim);
+  EXPECT_GT(child, 0);
+  if (child <= 0) return {};
+  kill(child, SIGKILL);
   EXPECT_EQ(batch.wait(300), 0) << batch.standard_error();
   const auto rows = stable_rows(out / "results.csv");
   for (const auto& [run_id, row] : rows) {
     if (row.at("status") == "completed") continue;
-    EXPECT_NE(row.at("reason").find("plant process died"), std::string::npos) << row.at("reason");
+    EXPECT_NE(row.at("reason").find(victim + " process died"), std::string::npos)
+        << row.at("reason");
     EXPECT_TRUE(fs::exists(out / "traces" / run_id / "trace.csv"))
         << "the failed run's trace is kept";
   }
@@ -207,7 +221,7 @@ int failed_rows(const std::map<std::string, Row>& rows) {
 // restarted and every other run completes.
 TEST(Batch, KilledComponentFailsItsRunAndTheRestComplete) {
   TempDir dir;
-  const auto rows = rows_after_killing_the_plant(dir, 2, "1", 2);  // 10 runs
+  const auto rows = rows_after_killing(dir, 2, "1", 2, "processes", "plant");  // 10 runs
   ASSERT_EQ(rows.size(), 10u);
   EXPECT_EQ(failed_rows(rows), 1);
 }
@@ -217,10 +231,19 @@ TEST(Batch, KilledComponentFailsItsRunAndTheRestComplete) {
 // waits for a dead one, whether in the same wave or in the next lane.
 TEST(Batch, KilledComponentAtFourRunsPerLaneFailsOnlyTheRunsInFlight) {
   TempDir dir;
-  const auto rows = rows_after_killing_the_plant(dir, 4, "4", 4);  // 20 runs
+  const auto rows = rows_after_killing(dir, 4, "4", 4, "processes", "plant");  // 20 runs
   ASSERT_EQ(rows.size(), 20u);
   EXPECT_GE(failed_rows(rows), 1);
   EXPECT_LE(failed_rows(rows), 4);
+}
+
+// Killing an in-process lane's one process mid-run fails the run in flight with the lane
+// process's death as reason; the lane is restarted and every other run completes.
+TEST(Batch, KilledInProcessLaneFailsItsRunAndTheRestComplete) {
+  TempDir dir;
+  const auto rows = rows_after_killing(dir, 1, "1", 2, "inprocess", "lane");  // 5 runs
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(failed_rows(rows), 1);
 }
 
 // SIGINT stops the batch cleanly: exit 130, the committed rows are in results.csv, no process is
@@ -269,6 +292,41 @@ TEST(Batch, FourRunsAtOnceOnOneLaneGiveTheRowsOfOneAtATime) {
   }
   EXPECT_EQ(rows["4"].size(), 40u);
   EXPECT_EQ(rows["4"], rows["1"]);
+}
+
+// In-process lanes (each lane's plant, sensors and controller in one process) give the rows of
+// process lanes, 40 runs on 2 lanes of 4 runs each, timing aside: the same nodes compute the same
+// numbers whatever process holds them.
+TEST(Batch, InProcessLanesGiveTheRowsOfProcessLanes) {
+  TempDir dir;
+  const auto file = write_batch(dir.path(), 8, 2.0);  // 40 runs
+  std::map<std::string, std::map<std::string, Row>> rows;
+  for (const std::string mode : {"processes", "inprocess"}) {
+    const fs::path out = dir / mode;
+    const auto result = run_batch(
+        file, out, {"--lanes", "2", "--runs-per-lane", "4", "--lane-mode", mode}, dir / "log", 120);
+    ASSERT_EQ(result.exit_code, 0) << result.standard_error;
+    rows[mode] = stable_rows(out / "results.csv");
+    for (const auto& [run_id, row] : rows[mode]) {
+      EXPECT_EQ(row.at("status"), "completed")
+          << mode << " run " << run_id << ": " << row.at("reason");
+    }
+  }
+  EXPECT_EQ(rows["processes"].size(), 40u);
+  EXPECT_EQ(rows["inprocess"], rows["processes"]);
+}
+
+// In-process lanes run on this host only: with --workers the batch exits 2 before it waits for
+// any worker, saying why.
+TEST(Batch, InProcessLanesWithWorkersExitTwo) {
+  TempDir dir;
+  const auto file = write_batch(dir.path(), 1, 1.0);
+  const auto result =
+      run_batch(file, dir / "out", {"--workers", "1", "--lane-mode", "inprocess"}, dir / "log", 60);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.standard_error.find("--lane-mode inprocess runs local lanes only"),
+            std::string::npos)
+      << result.standard_error;
 }
 
 // Bad batch files exit 2 before anything runs, naming the key path.

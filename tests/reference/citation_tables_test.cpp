@@ -1,6 +1,6 @@
 // Seed 000 Tables 3, 4 and 5 (van 't Veld, van Kampen & Chu), the cells this study reproduces:
 // the batch files the study itself runs (config/studies/seed000_tables*.yaml: the full 40 s runs of
-// the tables, 108 runs of indisim batch, about a minute on two lanes of eight runs) give, for each
+// the tables, 108 runs of indisim batch on two in-process lanes of eight runs) give, for each
 // cell, rms.total relative to the same controller's 100 Hz baseline within
 //   the paper's relative change +- max(3 percentage points, 25 % of it)
 // (the paper's numbers are printed to four digits, its 3211 timing is not given: a few points is
@@ -166,10 +166,10 @@ class SeedZeroTable : public ::testing::TestWithParam<Cell> {
          {"seed000_tables", "seed000_tables_wind", "seed000_tables_combined_bias",
           "seed000_tables_combined_noise", "seed000_tables_50hz", "seed000_tables_totals"}) {
       const fs::path out = dir / stem;
-      const Completed done =
-          run_indisim({"batch", std::string(INDISIM_CONFIG_DIR) + "/studies/" + stem + ".yaml",
-                       "--out", out.string(), "--lanes", "2", "--runs-per-lane", "8"},
-                      dir.path(), 900);
+      const Completed done = run_indisim(
+          {"batch", std::string(INDISIM_CONFIG_DIR) + "/studies/" + stem + ".yaml", "--out",
+           out.string(), "--lanes", "2", "--runs-per-lane", "8", "--lane-mode", "inprocess"},
+          dir.path(), 900);
       ASSERT_EQ(done.exit_code, 0) << stem << ": " << done.standard_error;
       for (const auto& row : read_results(out / "results.csv")) {
         ASSERT_EQ(row.at("status"), "completed") << stem << " run " << row.at("run_id");

@@ -1,0 +1,59 @@
+#include "orchestrator/in_process_components.hpp"
+
+#include <algorithm>
+
+#include "common/component_names.hpp"
+#include "controller/node/controller_node.hpp"
+#include "plant/node/plant_node.hpp"
+#include "sensors/node/sensors_node.hpp"
+
+namespace indisim::orchestrator {
+namespace {
+
+dds::NodeOptions with_sleep(dds::NodeOptions options, const std::map<std::string, int>& slow,
+                            const std::string& component) {
+  if (auto found = slow.find(component); found != slow.end()) {
+    options.test_step_sleep_us = found->second;
+  }
+  return options;
+}
+
+}  // namespace
+
+InProcessComponents::InProcessComponents(dds::Dispatcher& dispatcher,
+                                         const dds::NodeOptions& options, bool local_only,
+                                         const std::map<std::string, int>& test_slow,
+                                         const std::vector<std::string>& standby_names)
+    : plant_participant_({options.domain, options.session, "plant", local_only}),
+      sensors_participant_({options.domain, options.session, "sensors", local_only}),
+      controller_participant_({options.domain, options.session, "controller", local_only}) {
+  nodes_.push_back(
+      plant::make_plant_node(plant_participant_, dispatcher,
+                             with_sleep(options, test_slow, std::string(kPlantComponent))));
+  nodes_.push_back(
+      sensors::make_sensors_node(sensors_participant_, dispatcher,
+                                 with_sleep(options, test_slow, std::string(kSensorsComponent))));
+  nodes_.push_back(controller::make_controller_node(
+      controller_participant_, dispatcher,
+      with_sleep(options, test_slow, std::string(kMainController))));
+  // Standbys share the main controller's participant: in one process a participant per controller
+  // would only add discovery traffic.
+  for (const auto& name : standby_names) {
+    dds::NodeOptions standby = with_sleep(options, test_slow, controller_component(name));
+    standby.controller_name = name;
+    nodes_.push_back(
+        controller::make_controller_node(controller_participant_, dispatcher, standby));
+  }
+}
+
+InProcessComponents::~InProcessComponents() {
+  // The nodes before the participants they use.
+  nodes_.clear();
+}
+
+bool InProcessComponents::shut_down() const {
+  return std::all_of(nodes_.begin(), nodes_.end(),
+                     [](const auto& node) { return node->state() == dds::NodeState::shut_down; });
+}
+
+}  // namespace indisim::orchestrator
