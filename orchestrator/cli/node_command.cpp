@@ -162,7 +162,7 @@ void register_node_command(CLI::App& app, int& exit_code) {
       "lane",
       "plant, sensors and controller in one process, for an orchestrator elsewhere (the in-process "
       "lanes of indisim batch --lane-mode inprocess)");
-  lane->footer("Example: indisim node lane --session 3fa9c2d1 --domain 0");
+  lane->footer("Example: indisim node lane --session 1068090065 --domain 0");
   add_common(lane, {"plant", "sensors", "controller"});
   lane->callback([options, &exit_code] {
     install_interrupt_handlers();
