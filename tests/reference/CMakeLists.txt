@@ -10,7 +10,7 @@ indisim_add_test(NAME citation_reference_test LABEL reference TIMEOUT 600
 indisim_add_test(NAME citation_pitch_rate_test LABEL reference TIMEOUT 300
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/citation_pitch_rate_test.cpp)
 # Seed 000 Tables 3-5: one test per reproduced cell, all from the study's own table batches (108 runs of
-# indisim batch, about a minute and a half), run once: one process.
+# indisim batch on two in-process lanes), run once: one process.
 indisim_add_test(NAME citation_tables_test LABEL reference SERIAL ONE_PROCESS TIMEOUT 1200
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/citation_tables_test.cpp
   LIBS yaml-cpp)
