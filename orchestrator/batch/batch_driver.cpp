@@ -354,11 +354,12 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   for (std::uint64_t index = 0; index < total; ++index) points.push_back(spec.point(index));
   Scenarios scenarios = validate_runs(spec, points, shard);
   if (request.slurm.enabled) {
-    return prepare_slurm_job(
-        request.slurm, request.batch_file, total, batch_out, request.resume,
-        {"--runs-per-lane", std::to_string(request.runs_per_lane), "--lane-mode", request.lane_mode,
-         "--keep-traces", request.keep_traces},
-        request.domain);
+    std::vector<std::string> shard_options{"--runs-per-lane", std::to_string(request.runs_per_lane),
+                                           "--lane-mode", request.lane_mode, "--keep-traces",
+                                           request.keep_traces};
+    if (request.skip_plots) shard_options.push_back("--no-plots");
+    return prepare_slurm_job(request.slurm, request.batch_file, total, batch_out, request.resume,
+                             shard_options, request.domain);
   }
 
   orchestrator::clean_stale_shared_memory_at_start();
@@ -436,7 +437,9 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
     return kExitFailed;
   }
   write_results_csv(store.rows(), spec.varied_keys(), out_dir / "results.csv");
-  if (const auto warning = write_report(out_dir); !warning.empty()) {
+  if (const auto warning =
+          write_report(out_dir, request.skip_plots ? ReportPlots::skipped : ReportPlots::drawn);
+      !warning.empty()) {
     std::cerr << "indisim: warning: " << warning << "\n";
   }
   std::printf("results in %s\n", (out_dir / "results.csv").string().c_str());

@@ -20,6 +20,7 @@ struct BatchRequest {
   std::string lane_mode = "processes";  // processes | inprocess (lane.hpp, LaneMode)
   bool resume = false;
   std::string keep_traces = "failed";  // none | failed | all
+  bool skip_plots = false;             // the report's tables only (ReportPlots::skipped)
   int domain = 0;
   std::string shard;   // "I/N" (shard.hpp); empty: the whole batch
   SlurmOptions slurm;  // enabled: write the job array script instead of running

@@ -109,7 +109,7 @@ std::string significant4(double value) {
   return buffer;
 }
 
-std::string write_report(const fs::path& directory) {
+std::string write_report(const fs::path& directory, ReportPlots plots) {
   if (!ResultStore::exists(directory))
     throw std::runtime_error("no result store in " + directory.string());
   const ResultStore store(directory);
@@ -138,7 +138,7 @@ std::string write_report(const fs::path& directory) {
   fs::create_directories(directory / "logs");
   fs::remove_all(directory / "plots");  // only this report's plots are linked
   std::string warning;
-  if (std::system(command.c_str()) != 0)
+  if (plots == ReportPlots::drawn && std::system(command.c_str()) != 0)
     warning = "plots not made (see " + (directory / "logs" / "plot_batch.log").string() + ")";
 
   std::ostringstream csv;
@@ -176,16 +176,17 @@ std::string write_report(const fs::path& directory) {
       csv << "\n";
     }
   }
-  std::vector<std::string> plots;
+  std::vector<std::string> plot_files;
   if (fs::is_directory(directory / "plots")) {
     for (const auto& entry : fs::directory_iterator(directory / "plots")) {
-      if (entry.path().extension() == ".png") plots.push_back(entry.path().filename().string());
+      if (entry.path().extension() == ".png")
+        plot_files.push_back(entry.path().filename().string());
     }
   }
-  std::sort(plots.begin(), plots.end());
-  if (!plots.empty()) {
+  std::sort(plot_files.begin(), plot_files.end());
+  if (!plot_files.empty()) {
     md << "\n## Plots\n\n";
-    for (const auto& plot : plots) md << "![" << plot << "](plots/" << plot << ")\n";
+    for (const auto& plot : plot_files) md << "![" << plot << "](plots/" << plot << ")\n";
   }
   write_file_atomically(directory / "report.csv", csv.str());
   write_file_atomically(directory / "report.md", md.str());

@@ -44,10 +44,15 @@ struct GroupReport {
 std::vector<GroupReport> build_report(const std::vector<StoredRun>& rows,
                                       const std::vector<std::string>& sweep_keys);
 
+/// Whether a report draws its plots (DIR/plots/, a matplotlib script: about a second and a half of
+/// CPU) or only writes its tables, for batches run by scripts that read the tables.
+enum class ReportPlots { drawn, skipped };
+
 /// Writes DIR/report.md and DIR/report.csv from DIR/results.sqlite (each complete or absent, as
-/// common/output_file.hpp writes them) and runs the plot script; throws when a file cannot be
-/// written.
+/// common/output_file.hpp writes them) and, unless `plots` is skipped, runs the plot script;
+/// throws when a file cannot be written. Plots of an earlier report are removed either way, so
+/// report.md links only its own.
 /// Returns a warning when the plots could not be made (the tables are written regardless).
-std::string write_report(const std::filesystem::path& directory);
+std::string write_report(const std::filesystem::path& directory, ReportPlots plots);
 
 }  // namespace indisim::batch

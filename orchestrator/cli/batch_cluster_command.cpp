@@ -46,11 +46,16 @@ const CLI::App* register_batch_merge_command(CLI::App& batch, int& exit_code) {
       "merge", "merge the shard stores OUT/shards/*/ into OUT/results.sqlite and results.csv");
   command->footer("Example: indisim batch merge out/example_sweep");
   command->add_option("out", *out_dir, "the --out directory of the shards")->required();
-  command->callback([out_dir, &exit_code] {
+  auto skip_plots = std::make_shared<bool>(false);
+  command->add_flag("--no-plots", *skip_plots,
+                    "write the report's tables without its plots (indisim report DIR draws them)");
+  command->callback([out_dir, skip_plots, &exit_code] {
     try {
       const auto outcome = batch::merge_shards(*out_dir);
       std::cout << batch::describe_merge(outcome, *out_dir);
-      if (const auto warning = batch::write_report(*out_dir); !warning.empty()) {
+      if (const auto warning = batch::write_report(
+              *out_dir, *skip_plots ? batch::ReportPlots::skipped : batch::ReportPlots::drawn);
+          !warning.empty()) {
         std::cerr << "indisim: warning: " << warning << "\n";
       }
       std::cout << "results in " << (std::filesystem::path(*out_dir) / "results.csv").string()

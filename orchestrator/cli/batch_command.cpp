@@ -43,6 +43,8 @@ void register_batch_command(CLI::App& app, int& exit_code) {
       ->add_option("--keep-traces", options->keep_traces,
                    "none | failed | all (into DIR/traces/<index>/)")
       ->check(CLI::IsMember({"none", "failed", "all"}));
+  command->add_flag("--no-plots", options->skip_plots,
+                    "write the report's tables without its plots (indisim report DIR draws them)");
   command->add_option("--domain", options->domain, "DDS domain")->check(CLI::Range(0, 232));
   add_shard_options(*command, options->shard, options->slurm);
   const CLI::App* merge = register_batch_merge_command(*command, exit_code);

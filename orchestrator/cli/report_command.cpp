@@ -21,7 +21,8 @@ void register_report_command(CLI::App& app, int& exit_code) {
       exit_code = kExitUsage;
       return;
     }
-    if (const auto warning = batch::write_report(*directory); !warning.empty()) {
+    if (const auto warning = batch::write_report(*directory, batch::ReportPlots::drawn);
+        !warning.empty()) {
       std::cerr << "indisim: warning: " << warning << "\n";
     }
     std::printf("report in %s/report.md\n", directory->c_str());

@@ -146,8 +146,8 @@ MapAgreement simulate_map(const std::vector<std::string>& fixed, const AxisGrid&
   }
   const fs::path out = scratch.path() / "batch";
   const std::string command = std::string(INDISIM_BINARY) + " batch " + batch_file.string() +
-                              " --out " + out.string() + " --keep-traces all > " + out.string() +
-                              ".log 2>&1";
+                              " --out " + out.string() + " --keep-traces all --no-plots > " +
+                              out.string() + ".log 2>&1";
   // Runs that failed are flown again below; a batch that wrote no results (its lanes did not start
   // under load) is repeated once, then an error.
   for (int attempt = 0; attempt < 2 && !fs::exists(out / "results.csv"); ++attempt)

@@ -134,7 +134,7 @@ TEST(ControllerPlugin, InstalledSdkBuildsTheExampleThatFliesExactlyLikeTheBuiltI
     std::ofstream(dir / "batch.yaml") << "base: plugin_scenario.yaml\nset: {duration_s: 2}\n"
                                          "sweep: {controller.type: [indi, plugin]}\n";
     const auto batch = run_tool({indisim, "batch", (dir / "batch.yaml").string(), "--out",
-                                 (dir / "batch").string(), "--lanes", "1"},
+                                 (dir / "batch").string(), "--lanes", "1", "--no-plots"},
                                 dir.path(), "batch");
     ASSERT_EQ(batch.exit_code, 0) << batch.standard_error;
     std::stringstream rows(read_text(dir / "batch" / "results.csv"));

@@ -377,8 +377,9 @@ TEST_F(SecureRun, ASecureWorkerServesOnlyASecureBatch) {
        (dir / "worker_log").string(), "--secure", secure_dir().string()},
       dir / "worker_log");
   const std::vector<std::string> batch_arguments = {
-      "batch", batch.string(),      "--lanes", "0",        "--workers",
-      "1",     "--workers-timeout", "4",       "--domain", std::to_string(kDomain)};
+      "batch",     batch.string(),      "--lanes", "0",        "--workers",
+      "1",         "--workers-timeout", "4",       "--domain", std::to_string(kDomain),
+      "--no-plots"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> arguments = batch_arguments;
     arguments.insert(arguments.end(), extra.begin(), extra.end());

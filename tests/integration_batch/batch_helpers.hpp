@@ -78,7 +78,10 @@ inline Completed run_batch(const fs::path& batch_file, const fs::path& out,
                            const std::vector<std::string>& extra, const fs::path& log_dir,
                            double timeout_s = 300) {
   fs::create_directories(log_dir);
-  std::vector<std::string> arguments{"batch", batch_file.string(), "--out", out.string()};
+  // The report's tables only: its plots cost about a second and a half of CPU per batch, and
+  // Report.* draws them.
+  std::vector<std::string> arguments{"batch", batch_file.string(), "--out", out.string(),
+                                     "--no-plots"};
   arguments.insert(arguments.end(), extra.begin(), extra.end());
   return run_indisim(arguments, log_dir, timeout_s);
 }

@@ -88,7 +88,8 @@ TEST(Batch, ResumeAfterSigkillStoresEveryRunOnceWithTheSameScores) {
     const auto extra_delay = std::chrono::milliseconds(random() % 150);
     fs::create_directories(dir / "logk");
     IndisimProcess batch(
-        {"batch", file.string(), "--out", out.string(), "--lanes", "2", "--resume"}, dir / "logk");
+        {"batch", file.string(), "--out", out.string(), "--lanes", "2", "--resume", "--no-plots"},
+        dir / "logk");
     ASSERT_TRUE(wait_until([&] { return stored_rows(out) >= target || !batch.running(); }, 120));
     std::this_thread::sleep_for(extra_delay);
     const auto children = children_of(batch.pid());
@@ -181,7 +182,7 @@ std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
   IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "1",
-                        "--runs-per-lane", runs_per_lane, "--lane-mode", lane_mode},
+                        "--runs-per-lane", runs_per_lane, "--lane-mode", lane_mode, "--no-plots"},
                        dir / "log");
   // A run in flight has its trace directory (kept only for failed runs once it ends).
   // The batch removes the directories of completed runs meanwhile: hence the error codes.
@@ -253,8 +254,8 @@ TEST(Batch, SigintKeepsCommittedRowsAndLeavesNoProcess) {
   const auto file = write_batch(dir.path(), 8, 2.0);
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
-  IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "2"},
-                       dir / "log");
+  IndisimProcess batch(
+      {"batch", file.string(), "--out", out.string(), "--lanes", "2", "--no-plots"}, dir / "log");
   ASSERT_TRUE(wait_until([&] { return stored_rows(out) >= 3 || !batch.running(); }, 120));
   const auto children = children_of(batch.pid());
   ASSERT_FALSE(children.empty());
@@ -355,8 +356,9 @@ TEST(Batch, BadBatchFilesExitTwoWithTheKeyPath) {
 // = 0.0785668 -> 0.07857, min 0.1235, p5 = 0.123456 + 0.05 * 0.111111 -> 0.129, p95 -> 0.229, max
 // 0.2346); report.csv keeps them exactly; the plots are one box plot per metric (both groups in
 // it, no histogram pooling them) and a scatter of rms.total against plant.G, each linked from
-// report.md.
-TEST(Report, RoundsWithUnitsAndDrawsBoxesPerSweepPointAndMonteCarloScatters) {
+// report.md. A report without plots (--no-plots) then has the same tables, links no plot and leaves
+// none of the earlier report's.
+TEST(Report, RoundsWithUnitsAndDrawsBoxesPerSweepPointAndMonteCarloScattersOrOnlyTheTables) {
   TempDir dir;
   {
     batch::ResultStore store(dir.path());
@@ -377,7 +379,7 @@ TEST(Report, RoundsWithUnitsAndDrawsBoxesPerSweepPointAndMonteCarloScatters) {
     store.insert_all(rows);
     batch::write_results_csv(rows, {"controller.K_x", "plant.G"}, dir.path() / "results.csv");
   }
-  EXPECT_EQ(batch::write_report(dir.path()), "");
+  EXPECT_EQ(batch::write_report(dir.path(), batch::ReportPlots::drawn), "");
   const std::string md = read_text(dir.path() / "report.md");
   EXPECT_NE(md.find("| rms.total | rad | 2 | 0.179 | 0.07857 | 0.1235 | 0.129 | 0.179 | 0.229 | "
                     "0.2346 |"),
@@ -393,6 +395,13 @@ TEST(Report, RoundsWithUnitsAndDrawsBoxesPerSweepPointAndMonteCarloScatters) {
     EXPECT_GT(image.colours, 3) << plot;
   }
   EXPECT_FALSE(fs::exists(dir.path() / "plots" / "hist_rms.total.png"));
+
+  EXPECT_EQ(batch::write_report(dir.path(), batch::ReportPlots::skipped), "");
+  const std::string tables_only = read_text(dir.path() / "report.md");
+  EXPECT_EQ(tables_only.find("(plots/"), std::string::npos) << tables_only;
+  EXPECT_EQ(tables_only, md.substr(0, md.find("\n## Plots\n")));
+  EXPECT_EQ(read_text(dir.path() / "report.csv"), csv);
+  EXPECT_FALSE(fs::exists(dir.path() / "plots"));
 }
 
 // A Monte Carlo draw the key's validator rejects (a dropout probability of 1 or more) exits 2

@@ -156,7 +156,8 @@ std::unique_ptr<IndisimProcess> start_hub_batch(const Hosts& hosts,
                                                 std::vector<std::string> arguments,
                                                 const fs::path& log) {
   arguments.insert(arguments.begin(), "batch");
-  arguments.insert(arguments.end(), {"--domain", std::to_string(own_domain())});
+  // The report's tables only: its plots cost about a second and a half of CPU per batch.
+  arguments.insert(arguments.end(), {"--domain", std::to_string(own_domain()), "--no-plots"});
   fs::create_directories(log);
   InNamespace inside(hosts.hub());
   return std::make_unique<IndisimProcess>(arguments, log);

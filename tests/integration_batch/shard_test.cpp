@@ -110,7 +110,7 @@ TEST_F(BatchShards, TwoShardsAtOnceOnOneDomainDoNotMixSamples) {
     shards.push_back(std::make_unique<IndisimProcess>(
         std::vector<std::string>{"batch", file_.string(), "--out", out.string(), "--shard",
                                  std::to_string(shard) + "/2", "--lanes", "1", "--domain",
-                                 std::to_string(own_domain())},
+                                 std::to_string(own_domain()), "--no-plots"},
         *dir_ / ("log_at_once" + std::to_string(shard))));
   }
   // Both hold rows while neither has finished: they ran at the same time.
@@ -133,7 +133,7 @@ TEST_F(BatchShards, KilledShardResumesToTheRowsOfOneHost) {
   fs::create_directories(*dir_ / "log_killed");
   {
     IndisimProcess shard({"batch", file_.string(), "--out", out.string(), "--shard", "1/3",
-                          "--lanes", "1", "--domain", std::to_string(own_domain())},
+                          "--lanes", "1", "--domain", std::to_string(own_domain()), "--no-plots"},
                          *dir_ / "log_killed");
     ASSERT_TRUE(wait_until([&] { return stored_rows(store) >= 3 || !shard.running(); }, 120));
     kill(shard.pid(), SIGKILL);

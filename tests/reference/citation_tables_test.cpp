@@ -168,7 +168,8 @@ class SeedZeroTable : public ::testing::TestWithParam<Cell> {
       const fs::path out = dir / stem;
       const Completed done = run_indisim(
           {"batch", std::string(INDISIM_CONFIG_DIR) + "/studies/" + stem + ".yaml", "--out",
-           out.string(), "--lanes", "2", "--runs-per-lane", "8", "--lane-mode", "inprocess"},
+           out.string(), "--lanes", "2", "--runs-per-lane", "8", "--lane-mode", "inprocess",
+           "--no-plots"},
           dir.path(), 900);
       ASSERT_EQ(done.exit_code, 0) << stem << ": " << done.standard_error;
       for (const auto& row : read_results(out / "results.csv")) {
