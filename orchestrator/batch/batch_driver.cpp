@@ -355,8 +355,8 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   Scenarios scenarios = validate_runs(spec, points, shard);
   if (request.slurm.enabled) {
     std::vector<std::string> shard_options{"--runs-per-lane", std::to_string(request.runs_per_lane),
-                                           "--lane-mode", request.lane_mode, "--keep-traces",
-                                           request.keep_traces};
+                                           "--lane-mode",     request.lane_mode,
+                                           "--keep-traces",   request.keep_traces};
     if (request.skip_plots) shard_options.push_back("--no-plots");
     return prepare_slurm_job(request.slurm, request.batch_file, total, batch_out, request.resume,
                              shard_options, request.domain);

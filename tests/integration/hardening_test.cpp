@@ -73,9 +73,9 @@ fs::path write_small_batch(const TempDir& dir) {
 TEST(Hardening, ResumeOfADamagedOrForeignResultStoreIsRefusedAndLeavesIt) {
   TempDir dir;
   const fs::path batch_file = write_small_batch(dir);
-  const auto made =
-      run_indisim({"batch", batch_file.string(), "--out", (dir / "whole").string(), "--lanes", "1"},
-                  dir.path(), 120);
+  const auto made = run_indisim({"batch", batch_file.string(), "--out", (dir / "whole").string(),
+                                 "--lanes", "1", "--no-plots"},
+                                dir.path(), 120);
   ASSERT_EQ(made.exit_code, 0) << made.standard_error;
   const std::string whole = read_text(dir / "whole" / "results.sqlite");
   ASSERT_GE(whole.size(), 4u * 4096) << "a store of several pages";

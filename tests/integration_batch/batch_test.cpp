@@ -145,9 +145,9 @@ TEST(Batch, FullDiskStopsTheBatchAndResumeCompletesItOnceSpaceIsBack) {
 
   const fs::path out = disk.path() / "out";
   fs::create_directories(dir / "log");
-  IndisimProcess batch(
-      {"batch", file.string(), "--out", out.string(), "--lanes", "1", "--keep-traces", "all"},
-      dir / "log");
+  IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "1",
+                        "--keep-traces", "all", "--no-plots"},
+                       dir / "log");
   ASSERT_TRUE(wait_until([&] { return stored_rows(out) >= 2 || !batch.running(); }, 120));
   ASSERT_TRUE(batch.running()) << "the batch ended before the disk was full";
   disk.fill();

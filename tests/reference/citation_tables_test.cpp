@@ -166,11 +166,11 @@ class SeedZeroTable : public ::testing::TestWithParam<Cell> {
          {"seed000_tables", "seed000_tables_wind", "seed000_tables_combined_bias",
           "seed000_tables_combined_noise", "seed000_tables_50hz", "seed000_tables_totals"}) {
       const fs::path out = dir / stem;
-      const Completed done = run_indisim(
-          {"batch", std::string(INDISIM_CONFIG_DIR) + "/studies/" + stem + ".yaml", "--out",
-           out.string(), "--lanes", "2", "--runs-per-lane", "8", "--lane-mode", "inprocess",
-           "--no-plots"},
-          dir.path(), 900);
+      const Completed done =
+          run_indisim({"batch", std::string(INDISIM_CONFIG_DIR) + "/studies/" + stem + ".yaml",
+                       "--out", out.string(), "--lanes", "2", "--runs-per-lane", "8", "--lane-mode",
+                       "inprocess", "--no-plots"},
+                      dir.path(), 900);
       ASSERT_EQ(done.exit_code, 0) << stem << ": " << done.standard_error;
       for (const auto& row : read_results(out / "results.csv")) {
         ASSERT_EQ(row.at("status"), "completed") << stem << " run " << row.at("run_id");
