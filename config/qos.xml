@@ -26,7 +26,8 @@
      status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters).
      Control, status and grants are keyed by (session, run), the frames by session: resource limits are
      unlimited (0), because Fast DDS's default of 10 instances would refuse the eleventh run a set of
-     processes serves; nodes unregister a run's status instances after it ended, once the writer has
+     processes serves; once a run ended, the components unregister its status instances and the
+     orchestrator its run control, grant, summary and swap decision instances, as soon as the writer has
      nothing unacknowledged (dds::Writer::forget says why not earlier), so memory stays bounded. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

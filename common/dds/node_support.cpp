@@ -81,7 +81,11 @@ void StatusReporter::update(const RunKey& key, ComponentState state, std::int64_
     // Final: published once, reliably and TRANSIENT_LOCAL, and the orchestrator stops watching
     // heartbeats when it has it. Left in the heartbeat, every ended run of a lane was republished
     // every 250 ms for the rest of the batch.
-    writer_.forget(status);
+    ComponentStatus instance;  // its key only: forget() keeps it until it can unregister
+    instance.session(key.session);
+    instance.run(key.run);
+    instance.component_name(component_name_);
+    writer_.forget(instance);
     statuses_.erase(key);
   }
 }
@@ -109,8 +113,13 @@ void StatusReporter::heartbeat_loop() {
   int ticks = 0;
   while (!stopping_) {
     std::this_thread::sleep_for(50ms);
-    if (++ticks % (kHeartbeatPeriod / 50ms) != 0) continue;
     std::lock_guard lock(mutex_);
+    // Ended runs are unregistered only while nothing written is unacknowledged (Writer::forget),
+    // so the check comes before this tick's heartbeats, at least 50 ms after the last samples:
+    // right after them, as long as one run of the node was active (every run of a batch lane but
+    // the last), it never found them acknowledged, and every ended run stayed registered.
+    writer_.forget_acknowledged();
+    if (++ticks % (kHeartbeatPeriod / 50ms) != 0) continue;
     for (auto& [key, status] : statuses_) {
       try {
         publish_locked(status);
@@ -118,7 +127,6 @@ void StatusReporter::heartbeat_loop() {
         // A heartbeat that cannot be written is a silence the orchestrator will notice.
       }
     }
-    writer_.forget_acknowledged();
   }
 }
 

@@ -193,10 +193,12 @@ class Writer {
   /// processes one sequence number at a time, so every round of R runs is slower than the one
   /// before until heartbeats are missed. With nothing unacknowledged, the unregistration is the
   /// only sample of its instance left in the history.
+  /// The instance is kept as a copy of `sample`, not as its handle: DataWriter::lookup_instance
+  /// of Fast DDS 2.9.1 is not implemented (it logs and returns HANDLE_NIL), so a handle looked up
+  /// never named an instance, and no instance was ever unregistered.
   /// Not thread-safe, like write(): the caller serialises the calls.
   void forget(const Sample& sample) {
-    const auto handle = writer_->lookup_instance(&sample);
-    if (handle != eprosima::fastrtps::rtps::c_InstanceHandle_Unknown) retired_.push_back(handle);
+    retired_.push_back(sample);
     forget_acknowledged();
   }
   /// Unregisters the instances forget() holds if every sample written so far is acknowledged
@@ -206,13 +208,16 @@ class Writer {
                                 eprosima::fastrtps::Duration_t(0, 0)) != ReturnCode_t::RETCODE_OK) {
       return;
     }
-    Sample key;
-    for (const auto& handle : retired_) {
-      if (writer_->get_key_value(&key, handle) == ReturnCode_t::RETCODE_OK)
-        writer_->unregister_instance(&key, handle);
+    for (auto& key : retired_) {
+      // Refused for an instance Fast DDS never saw (all its samples went by local delivery).
+      if (writer_->unregister_instance(&key, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown) ==
+          ReturnCode_t::RETCODE_OK)
+        ++unregistered_;
     }
     retired_.clear();
   }
+  /// How many instances forget() has unregistered so far.
+  std::uint64_t unregistered() const { return unregistered_; }
   int matched_readers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
@@ -226,7 +231,8 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   LocalChannel* local_ = nullptr;  // while it delivers locally
   ParticipantId id_;  // the writer's participant, which its locally delivered samples carry
-  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> retired_;  // ended, still registered
+  std::vector<Sample> retired_;  // the instances of ended runs, still registered
+  std::uint64_t unregistered_ = 0;
 };
 
 /// Collects the entries a node produces for the runs it advanced together, one sample per session,

@@ -39,8 +39,6 @@ namespace {
 // which the lane counts as failing; when every lane fails, the batch stops.
 constexpr int kLaneDeathLimit = 3;
 
-using Scenarios = std::map<std::uint64_t, std::shared_ptr<scenario::Scenario>>;
-
 std::string join_lines(const std::vector<std::string>& lines) {
   std::string out;
   for (const auto& line : lines) out += line + "\n";
@@ -69,27 +67,59 @@ std::string varied_value_of(const RunPoint& point, const std::string& key_path) 
   return "";
 }
 
-// Every run's scenario of the shard, validated before anything starts; the first run's warnings
-// are printed.
-Scenarios validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points,
+// What validating the shard's runs leaves: the scenario of its first run (metric units, and its
+// warnings are printed), the longest heartbeat timeout among them (the lanes' lease) and a hash
+// of each run's resolved text. No other scenario is kept (about 80 kB each, 800 MB for 10^4
+// runs): each is resolved again when its run is submitted, and its hash says that it is still
+// the one validated.
+struct Validated {
+  std::shared_ptr<scenario::Scenario> first;
+  double heartbeat_s = 0;
+  std::vector<std::size_t> text_hashes;  // by run index (0 for those of other shards)
+};
+
+// Resolves `point` and names the run (and its varied value) in a configuration error.
+std::shared_ptr<scenario::Scenario> resolve_named(const BatchSpec& spec, const RunPoint& point) {
+  try {
+    return resolve_run(spec, point);
+  } catch (const config::ConfigError& error) {
+    throw config::ConfigError(error.key_path(), "run " + std::to_string(point.index) +
+                                                    varied_value_of(point, error.key_path()) +
+                                                    ": " + error.reason());
+  }
+}
+
+// Every run of the shard, validated before anything starts.
+Validated validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points,
                         const ShardSelection& shard) {
-  Scenarios scenarios;
+  Validated validated;
+  validated.text_hashes.resize(points.size());
   for (const auto& point : points) {
     if (!shard.contains(point.index)) continue;
-    std::shared_ptr<scenario::Scenario> s;
-    try {
-      s = resolve_run(spec, point);
-    } catch (const config::ConfigError& error) {
-      throw config::ConfigError(error.key_path(), "run " + std::to_string(point.index) +
-                                                      varied_value_of(point, error.key_path()) +
-                                                      ": " + error.reason());
-    }
+    auto s = resolve_named(spec, point);
+    validated.heartbeat_s = std::max(validated.heartbeat_s, s->timeouts.heartbeat_s);
+    validated.text_hashes[point.index] = std::hash<std::string>{}(s->text);
     if (point.index == shard.index) {
       for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
+      validated.first = std::move(s);
     }
-    scenarios[point.index] = std::move(s);
   }
-  return scenarios;
+  return validated;
+}
+
+// The scenario of run `point` as validated; throws config::ConfigError when the files it is
+// resolved from changed since, rather than running something else than was validated.
+std::shared_ptr<scenario::Scenario> resolve_validated(const BatchSpec& spec, const RunPoint& point,
+                                                      std::size_t text_hash) {
+  auto s = resolve_named(spec, point);
+  if (std::hash<std::string>{}(s->text) != text_hash) {
+    throw config::ConfigError(
+        "base", "run " + std::to_string(point.index) + ": its configuration (" +
+                    spec.base.string() +
+                    " or a file it includes) changed since the batch validated it: the batch stops "
+                    "(--resume continues it with the files as they are then)");
+  }
+  return s;
 }
 
 StoredRun stored_row(const BatchSpec& spec, const RunPoint& point,
@@ -199,12 +229,12 @@ std::vector<std::unique_ptr<Lane>> make_lanes(const BatchRequest& request, Worke
 class BatchRunner {
  public:
   BatchRunner(const BatchRequest& request, const BatchSpec& spec,
-              const std::vector<RunPoint>& points, Scenarios& scenarios, ResultStore& store,
-              const fs::path& out_dir)
+              const std::vector<RunPoint>& points, const std::vector<std::size_t>& text_hashes,
+              ResultStore& store, const fs::path& out_dir)
       : request_(request),
         spec_(spec),
         points_(points),
-        scenarios_(scenarios),
+        text_hashes_(text_hashes),
         store_(store),
         out_dir_(out_dir),
         build_(build_info().executable) {}
@@ -266,7 +296,7 @@ class BatchRunner {
         trace = trace_dir(index) / "trace.csv";
       }
       pending.pop_front();
-      lane.submit(index, scenarios_.at(index), trace);
+      lane.submit(index, resolve_validated(spec_, points_[index], text_hashes_[index]), trace);
     }
     return true;
   }
@@ -294,7 +324,6 @@ class BatchRunner {
       spdlog::error("{}", output_failure_);
       return false;
     }
-    scenarios_.erase(index);
     spdlog::info("run {} {} {}", index, orchestrator::to_string(result.status), result.reason);
     return true;
   }
@@ -302,7 +331,7 @@ class BatchRunner {
   const BatchRequest& request_;
   const BatchSpec& spec_;
   const std::vector<RunPoint>& points_;
-  Scenarios& scenarios_;
+  const std::vector<std::size_t>& text_hashes_;
   ResultStore& store_;
   fs::path out_dir_;
   std::string build_;
@@ -352,7 +381,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   std::vector<RunPoint> points;
   points.reserve(total);
   for (std::uint64_t index = 0; index < total; ++index) points.push_back(spec.point(index));
-  Scenarios scenarios = validate_runs(spec, points, shard);
+  const Validated validated = validate_runs(spec, points, shard);
   if (request.slurm.enabled) {
     std::vector<std::string> shard_options{"--runs-per-lane", std::to_string(request.runs_per_lane),
                                            "--lane-mode",     request.lane_mode,
@@ -365,10 +394,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   orchestrator::clean_stale_shared_memory_at_start();
   // The lanes' participants serve every run of the shard: their lease fits the longest heartbeat
   // timeout among them (workers started by hand take theirs from their own environment).
-  double heartbeat_s = 0;
-  for (const auto& [index, scenario] : scenarios)
-    heartbeat_s = std::max(heartbeat_s, scenario->timeouts.heartbeat_s);
-  if (!scenarios.empty()) dds::set_lease_for(heartbeat_s);
+  if (validated.first) dds::set_lease_for(validated.heartbeat_s);
   std::unique_ptr<WorkerPool> pool;
   std::vector<WorkerPool::Worker> workers;
   if (const auto missing = find_workers(request, pool, workers, interrupt_signal);
@@ -383,7 +409,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
 
   ResultStore store(out_dir);
   const bool fresh = !store.meta("batch_file");
-  if (!open_store(store, spec, scenarios.empty() ? nullptr : scenarios.begin()->second.get())) {
+  if (!open_store(store, spec, validated.first.get())) {
     std::cerr << "indisim: the result store in " << out_dir.string()
               << " belongs to another batch file\n";
     return kExitUsage;
@@ -397,10 +423,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   const std::set<std::uint64_t> done_before = store.indices();
   std::deque<std::uint64_t> pending;
   for (const auto& point : points) {
-    if (!shard.contains(point.index)) continue;
-    if (done_before.contains(point.index))
-      scenarios.erase(point.index);
-    else
+    if (shard.contains(point.index) && !done_before.contains(point.index))
       pending.push_back(point.index);
   }
 
@@ -420,7 +443,7 @@ int execute_batch(BatchRequest request, const std::atomic<int>& interrupt_signal
   std::string output_failure;
   if (!pending.empty()) {
     auto lanes = make_lanes(request, pool.get(), workers, pending.size(), out_dir / "logs");
-    BatchRunner runner(request, spec, points, scenarios, store, out_dir);
+    BatchRunner runner(request, spec, points, validated.text_hashes, store, out_dir);
     stopped_early = !runner.run(lanes, pending, progress, done, failed, interrupt_signal);
     output_failure = runner.output_failure();
     // Runs still active (SIGINT, stop) get no row: --resume runs them again.

@@ -31,6 +31,15 @@ TraceSignals trace_signals(const scenario::Scenario& s) {
   return out;
 }
 
+// A sample holding only the key of run `key`, for the writers keyed by (session, run).
+template <class Sample>
+Sample key_sample(const dds::RunKey& key) {
+  Sample sample;
+  sample.session(key.session);
+  sample.run(key.run);
+  return sample;
+}
+
 }  // namespace
 
 struct OrchestratorNode::ActiveRun {
@@ -390,6 +399,7 @@ void OrchestratorNode::on_swap_request(const SwapRequest& request) {
   }
   try {
     decision_writer_.write(decision);
+    decision_writer_.forget(decision);  // a decision is final: its instance is done with
   } catch (const std::exception& error) {
     spdlog::error("cannot answer swap request: {}", error.what());
   }
@@ -471,6 +481,12 @@ void OrchestratorNode::fail_from_outside(const dds::RunKey& key, const std::stri
   finish(*found->second, RunStatus::failed, reason);
 }
 
+std::uint64_t OrchestratorNode::unregistered_instances() const {
+  std::lock_guard lock(mutex_);
+  return control_writer_.unregistered() + grant_writer_.unregistered() +
+         summary_writer_.unregistered() + decision_writer_.unregistered();
+}
+
 bool OrchestratorNode::active() const {
   std::lock_guard lock(mutex_);
   return !runs_.empty();
@@ -506,12 +522,21 @@ RunResult OrchestratorNode::conclude(ActiveRun& run) {
   } catch (const std::exception&) {
     // Watchers miss this summary; summary.json and the result store still get it.
   }
+  // The run's instances are done with: kept registered, the last samples of every run a lane
+  // ever served would stay in these writers' histories and in every reader's, for the whole batch.
+  control_writer_.forget(key_sample<RunControl>(run.spec.key));
+  grant_writer_.forget(key_sample<StepGrant>(run.spec.key));
+  summary_writer_.forget(key_sample<RunSummary>(run.spec.key));
   return std::move(run.result);
 }
 
 std::vector<std::pair<dds::RunKey, RunResult>> OrchestratorNode::poll() {
   std::vector<std::pair<dds::RunKey, RunResult>> finished;
   std::lock_guard lock(mutex_);
+  control_writer_.forget_acknowledged();
+  summary_writer_.forget_acknowledged();
+  grant_writer_.forget_acknowledged();
+  decision_writer_.forget_acknowledged();
   const auto now = Clock::now();
   for (auto it = runs_.begin(); it != runs_.end();) {
     ActiveRun& run = *it->second;

@@ -84,6 +84,9 @@ class OrchestratorNode {
   /// Checks timeouts and pacing; returns the runs that finished since the last call.
   std::vector<std::pair<dds::RunKey, RunResult>> poll();
   bool active() const;
+  /// How many instances of ended runs the node has unregistered so far on its run control,
+  /// grant, summary and swap decision writers (dds::Writer::forget).
+  std::uint64_t unregistered_instances() const;
   /// Tells every node serving `session` to exit.
   void shutdown(std::uint32_t session);
 

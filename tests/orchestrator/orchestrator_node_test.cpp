@@ -70,10 +70,10 @@ class OrchestratorNodeRows : public ::testing::Test {
         std::string(INDISIM_CONFIG_DIR) + "/scenarios/linear_siso.yaml", {}, context);
     return std::make_shared<scenario::Scenario>(load_scenario(root, context));
   }
-  void report_ready(const std::string& component) {
+  void report_ready(const std::string& component, std::uint32_t run = 0) {
     ComponentStatus status;
     status.session(session_);
-    status.run(0);
+    status.run(run);
     status.component_name(component);
     status.state(COMPONENT_READY);
     status.step(-1);
@@ -89,6 +89,15 @@ class OrchestratorNodeRows : public ::testing::Test {
     frame.times_ns({step * 10'000'000});
     frame.values(std::move(values));
     truths_.write(sample);
+  }
+  // What the node's polls return once one returns an ended run (empty after 5 s without).
+  std::vector<std::pair<dds::RunKey, RunResult>> poll_until_a_run_ends() {
+    std::vector<std::pair<dds::RunKey, RunResult>> finished;
+    for (int i = 0; i < 500 && finished.empty(); ++i) {
+      finished = node_.poll();
+      std::this_thread::sleep_for(10ms);
+    }
+    return finished;
   }
   bool wait_for_grant() {
     std::unique_lock lock(mutex_);
@@ -143,11 +152,7 @@ TEST_F(OrchestratorNodeRows, TruthFrameWithTooFewValuesIsRefused) {
 
   std::this_thread::sleep_for(300ms);
   node_.fail(key, "test over");
-  std::vector<std::pair<dds::RunKey, RunResult>> finished;
-  for (int i = 0; i < 500 && finished.empty(); ++i) {
-    finished = node_.poll();
-    std::this_thread::sleep_for(10ms);
-  }
+  const auto finished = poll_until_a_run_ends();
   ASSERT_EQ(finished.size(), 1u);
   const RunResult& result = finished.front().second;
   EXPECT_EQ(result.steps, 1);
@@ -157,6 +162,37 @@ TEST_F(OrchestratorNodeRows, TruthFrameWithTooFewValuesIsRefused) {
   EXPECT_EQ(trace.substr(row, trace.find('\n', row) - row),
             "0.000000000,0.25,0.5,1,0.25,0.5,0,0,0.1,controller")
       << trace;
+}
+
+// A lane's node serves thousands of runs: the instances a run registered on the node's writers
+// are unregistered once it ended, while another run on the same writers goes on. Kept, the last
+// samples of every ended run stayed in the writers' histories and in every reader's (the batch
+// process grew by about 140 kB a run and slowed down run after run). Here the run control and the
+// summary are the run's two instances that reach Fast DDS (its grants go by local delivery in
+// this process); the run that goes on keeps its own.
+TEST_F(OrchestratorNodeRows, AnEndedRunsInstancesAreUnregisteredWhileAnotherRunGoesOn) {
+  const dds::RunKey ended{session_, 0};
+  const dds::RunKey going_on{session_, 1};
+  for (const auto& key : {ended, going_on}) {
+    node_.start(RunSpec{key, linear_scenario(), "", 0, "test-" + std::to_string(key.run)});
+    for (const char* component : {"plant", "sensors", "controller:controller"}) {
+      report_ready(component, key.run);
+    }
+  }
+  ASSERT_TRUE(wait_for_grant()) << "no run started";
+
+  node_.fail(ended, "test over");
+  const auto finished = poll_until_a_run_ends();
+  ASSERT_EQ(finished.size(), 1u);
+  EXPECT_EQ(finished.front().first, ended);
+  // Unregistered once everything written is acknowledged (dds::Writer::forget): at a later poll.
+  for (int i = 0; i < 500 && node_.unregistered_instances() < 2; ++i) {
+    node_.poll();
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_EQ(node_.unregistered_instances(), 2u);
+  EXPECT_TRUE(node_.poll().empty()) << "the run that goes on ended";
+  EXPECT_EQ(node_.unregistered_instances(), 2u);
 }
 
 }  // namespace
