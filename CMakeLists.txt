@@ -30,6 +30,21 @@ if(INDISIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The sanitizer build (scripts/test --sanitize, docs/reliability.md "The suite under ASan and
+# UBSan"): every target with AddressSanitizer and UndefinedBehaviorSanitizer, in a build directory
+# of its own. Any undefined behaviour aborts the process, so a test (or the indisim child it
+# spawned) fails instead of printing a report nobody reads. -O1 (after the build type's -O2, so it
+# wins) keeps ASan's stack traces exact at little cost in speed, -g1 gives them file and line.
+option(INDISIM_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(INDISIM_SANITIZE)
+  if(INDISIM_FUZZ)
+    message(FATAL_ERROR "INDISIM_SANITIZE and INDISIM_FUZZ are separate builds: choose one")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)

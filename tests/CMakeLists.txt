@@ -15,6 +15,11 @@ function(indisim_add_test)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Under the sanitizers (INDISIM_SANITIZE) the tests run slower: ASan alone costs about 2x (its
+  # documentation's typical figure), UBSan's checks and -O1 instead of -O2 add to it.
+  if(INDISIM_SANITIZE)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 3")
+  endif()
   set(serial_property)
   if(ARG_SERIAL)
     set(serial_property RUN_SERIAL TRUE)
