@@ -53,10 +53,21 @@ TEST(Dispatcher, WorkFromOtherThreadsRunsDuringALongLocalChain) {
   EXPECT_LT(heartbeat.ran_at_.load(), 400);
 }
 
-// Heap bytes in use: small blocks and the ones glibc maps on their own (a large array).
+// Heap bytes in use: small blocks and the ones glibc maps on their own (a large array). Under
+// AddressSanitizer (scripts/test --sanitize) glibc's allocator is not the one in use, and its
+// figures stay at zero: the sanitizer's allocator counts instead.
+#if defined(__SANITIZE_ADDRESS__)
+// The sanitizer runtime's public interface (sanitizer/allocator_interface.h, which gcc does not
+// ship; the runtime exports the function).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
 std::size_t heap_in_use() {
+#if defined(__SANITIZE_ADDRESS__)
+  return __sanitizer_get_current_allocated_bytes();
+#else
   const struct mallinfo2 info = mallinfo2();
   return info.uordblks + info.hblkhd;
+#endif
 }
 
 // A chain of work without pause that notes the heap in use at its last link.
@@ -68,9 +79,11 @@ class Tally final : public DispatchTarget {
       dispatcher_.post(this);
     } else {
       heap_at_end_ = heap_in_use();
+      done_ = true;
     }
   }
   std::atomic<std::size_t> heap_at_end_{0};
+  std::atomic<bool> done_{false};
 
  private:
   Dispatcher& dispatcher_;
@@ -87,7 +100,7 @@ TEST(Dispatcher, ALongLocalChainKeepsNoMemoryForTheWorkThatRan) {
     Tally chain(dispatcher, 1'000'000);
     const std::size_t before = heap_in_use();
     dispatcher.post(&chain);
-    while (chain.heap_at_end_ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (!chain.done_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_LT(chain.heap_at_end_.load(), before + (1u << 20));
   }
 }
