@@ -23,7 +23,10 @@
      observe: a reader that only watches the step traffic (indisim echo): BEST_EFFORT, so the writers
               neither wait for its acknowledgements nor repair what it misses; it never slows a run.
      control: run control and summaries: RELIABLE, TRANSIENT_LOCAL (late joiners get the run), KEEP_LAST 8.
-     status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters).
+     status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters);
+              the reader keeps 2: a component unregisters a run's status instance right after its final
+              status (in one process at once), and the unregistration, a change of the instance like any
+              sample, would otherwise replace the final status before the reader took it.
      Control, status and grants are keyed by (session, run), the frames by session: resource limits are
      unlimited (0), because Fast DDS's default of 10 instances would refuse the eleventh run a set of
      processes serves; once a run ended, the components unregister its status instances and the
@@ -166,7 +169,7 @@
     </data_writer>
     <data_reader profile_name="status">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances>
           <max_samples_per_instance>0</max_samples_per_instance>
