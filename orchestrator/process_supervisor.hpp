@@ -71,11 +71,11 @@ inline constexpr double kStaleAge_s = 2.0;  // s
 /// their listener died), for an invocation whose participants are gone: the last invocation of a
 /// sequence (a test suite) would otherwise leave those its senders re-created.
 void remove_orphan_ports_at_exit();
-/// The same for a process whose participant stays once its children stopped (a worker after one of
-/// its lanes stopped), keeping the ports this process maps: its participant keeps every port it
-/// has sent to open, and a participant that takes the same port number later listens on that
-/// file. The ports the lane's senders re-create for a killed component would otherwise stay until
-/// the next invocation on the host starts.
+/// The same for a process whose participant stays once its children stopped (a batch or a worker
+/// after one of its lanes stopped), keeping the ports this process maps: its participant keeps
+/// every port it has sent to open, and a participant that takes the same port number later listens
+/// on that file. The ports the lane's senders re-create for a killed component would otherwise stay
+/// until the next invocation on the host starts.
 void remove_orphan_ports_of_stopped_children();
 /// Removes the Fast DDS shared-memory segments and ports this process owns, and the ports without
 /// a lock file that no other process maps (re-created by a sender after their listener left), for

@@ -22,6 +22,12 @@ void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uin
   }
 }
 
+void stop_lane_components(orchestrator::ProcessSupervisor& supervisor, double grace_s) {
+  supervisor.stop_all(grace_s);
+  if (supervisor.any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  orchestrator::remove_orphan_ports_of_stopped_children();
+}
+
 void LocalHost::start(std::uint32_t session) {
   supervisor_ = std::make_unique<orchestrator::ProcessSupervisor>();
   spawn_lane_components(*supervisor_, session, domain_, log_dir_,
@@ -34,8 +40,7 @@ std::optional<std::string> LocalHost::check() {
 
 void LocalHost::stop() {
   if (!supervisor_) return;
-  supervisor_->stop_all(2.0);
-  if (supervisor_->any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
+  stop_lane_components(*supervisor_, 2.0);
   supervisor_.reset();
 }
 

@@ -48,6 +48,12 @@ void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uin
                            int domain, const std::filesystem::path& log_dir,
                            const std::string& log_prefix, LaneMode mode);
 
+/// Ends the lane components of `supervisor` (SIGTERM, SIGKILL after `grace_s`) and removes what
+/// they left in /dev/shm: every stale Fast DDS file if one of them died, and the ports no process
+/// maps (a killed component's senders re-create them without a lock file) while keeping those
+/// this process maps, as its participant outlives the lane. The supervisor is then empty.
+void stop_lane_components(orchestrator::ProcessSupervisor& supervisor, double grace_s);
+
 /// Where a lane's component processes live.
 class LaneHost {
  public:

@@ -79,9 +79,7 @@ void Worker::publish_offer() {
 void Worker::stop_slot(std::uint32_t lane, double grace_s) {
   Slot& slot = slots_[lane];
   if (!slot.supervisor) return;
-  slot.supervisor->stop_all(grace_s);
-  if (slot.supervisor->any_abnormal_exit()) orchestrator::clean_stale_shared_memory();
-  orchestrator::remove_orphan_ports_of_stopped_children();
+  stop_lane_components(*slot.supervisor, grace_s);
   slot.supervisor.reset();
 }
 
