@@ -1,5 +1,5 @@
-# The plant: the model interface and registry, the SUNDIALS integrator (CVODE, ARKODE), the command
-# path's place in a control period (plant_runner), disturbances, and each vehicle's model in
+# The plant: the model interface and registry, the integrator (SUNDIALS CVODE, Dormand-Prince), the
+# command path's place in a control period (plant_runner), disturbances, and each vehicle's model in
 # plant/<v>/. Plain C++ and Eigen, no DDS.
 add_library(indisim_disturbances STATIC disturbances.cpp)
 target_link_libraries(indisim_disturbances PUBLIC indisim_common)
@@ -11,7 +11,7 @@ add_library(indisim_plant STATIC
 )
 target_link_libraries(indisim_plant PUBLIC
   indisim_common indisim_vehicles indisim_command_path indisim_disturbances
-  SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 indisim_add_vehicle_subdirectories()
 
 add_subdirectory(node)

@@ -1,6 +1,5 @@
 #include "plant/integrator.hpp"
 
-#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -9,6 +8,9 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <utility>
@@ -23,14 +25,14 @@ void check(int flag, const char* what) {
                              ")");
 }
 
-// z = c_0 x_0 + c_1 x_1 + ... + c_{k-1} x_{k-1}: every stage of ARKODE's explicit Runge-Kutta step
-// and its Hermite interpolant at every truth grid point. Debian's SUNDIALS builds its serial vector
-// without optimisation (every operand through the stack: about 25 instructions per element and
-// term, 44 % of a Citation period). Unset, N_VLinearCombination composes N_VScale(c_0, x_0, z) and
-// then N_VLinearSum(c_i, x_i, 1, z, z), i.e. z = c_0 x_0 and z = z + c_i x_i in order for each
-// element; this is the same arithmetic, compiled with the project's flags (-ffp-contract=off: no
-// fused multiply-add), so the results are the same to the bit. An x_i (i >= 1) that is z itself
-// would be read after the update: that case is left to the composition.
+// z = c_0 x_0 + c_1 x_1 + ... + c_{k-1} x_{k-1}: CVODE's interpolated output (CVodeGetDky) at every
+// truth grid point. Debian's SUNDIALS builds its serial vector without optimisation (every operand
+// through the stack: about 25 instructions per element and term). Unset, N_VLinearCombination
+// composes N_VScale(c_0, x_0, z) and then N_VLinearSum(c_i, x_i, 1, z, z), i.e. z = c_0 x_0 and
+// z = z + c_i x_i in order for each element; this is the same arithmetic, compiled with the
+// project's flags (-ffp-contract=off: no fused multiply-add), so the results are the same to the
+// bit. An x_i (i >= 1) that is z itself would be read after the update: that case is left to the
+// composition.
 int linear_combination(int count, sunrealtype* c, N_Vector* x, N_Vector z) {
   bool composed = false;
   for (int i = 1; i < count && !composed; ++i) composed = x[i] == z;
@@ -171,46 +173,337 @@ class CvodeSolver final : public SundialsSolver {
   bool initialised_ = false;
 };
 
-// ARKODE ERKStep with the Dormand-Prince 5(4) table (Dormand & Prince 1980, J. Comp. Appl. Math.
-// 6). A one-step method keeps nothing that a jump invalidates except the right-hand side at the
-// current point, so a jump is an ERKStepReset: counters and the step-size history are kept (ARKODE
-// 5 manual, ERKStepReset), and the next step starts from the size the error controller last chose.
-class DormandPrinceSolver final : public SundialsSolver {
+// Dormand & Prince (1980, J. Comp. Appl. Math. 6(1), "A family of embedded Runge-Kutta formulae"),
+// RK5(4)7M, the method of MATLAB's ode45 and of ARKODE's ARKODE_DORMAND_PRINCE_7_4_5 table: seven
+// stages, the fifth-order solution carried on, the fourth-order one only for the error estimate;
+// the last stage is at the step's end with the new solution, so it is the next step's first stage
+// (six new right-hand sides per step).
+//
+// Step control, error norm and outputs are those of ARKODE ERKStep with its defaults (SUNDIALS
+// 6.4: arkode.c, arkode_adapt.c, arkode_erkstep.c, arkode_interp.c), operation for operation in
+// the same order, so the results are ARKODE's to the bit. What is gone is the machinery around
+// them: generic vector operations through function pointers (unoptimised in Debian's build) and
+// the bookkeeping of options this integrator never uses, which cost half of a Citation period's
+// instructions, more than the model's right-hand sides (callgrind, bench/components_bench.cpp).
+// - Error weights w_i = 1 / (rtol |y_n,i| + atol) at the start of each step, error estimate
+//   dsm = WRMS norm of h sum_j (b_j - b^_j) k_j; a step is accepted when dsm <= 1.
+// - The PI controller h' = h (bias dsm)^(-k1/p) (bias dsm_previous)^(k2/p), p = 4 (the
+//   embedding's order), k1 = 0.8, k2 = 0.31, bias 1.2, safety factor 0.99; growth at most 25 per
+//   step (10^4 from the first to the second), a ratio in [1, 1.5] keeps h, a rejected step
+//   shrinks to no less than 0.1 of itself and to at most 0.3 from its second rejection on; seven
+//   rejections end the integration.
+// - A step never passes the stop time: the one that would is shortened to end on it.
+// - Outputs inside a step come from the cubic Hermite interpolant through the step's end values
+//   and slopes (Hairer, Norsett & Wanner, "Solving Ordinary Differential Equations I", II.6),
+//   which costs no right-hand side; ARKODE's default degree 5 evaluates the right-hand side again
+//   at every output, twice the cost of a Citation period. The cubic's error, h^4/384 max|y''''|
+//   with h <= 10 ms, is at most 2e-7 of the amplitude of the fastest state (the 13 rad/s
+//   actuator), four orders below seed 000 Table 2's smallest noise on it
+//   (tests/plant/integrator_test.cpp checks the bound). The state carried from period to period
+//   is the interpolant at its own node, the step end, so the integration error stays within rtol.
+// - The first step is ARKODE's estimate (arkHin): the step whose term h^2 |y''| / 2 has unit
+//   weighted norm, y'' from a difference of right-hand sides, within a tenth of the distance to
+//   the first output.
+// A jump of the command restarts at the current point as ERKStepReset does: only the first stage
+// is evaluated again; the step size and the controller's error history are kept.
+class DormandPrinceSolver final : public Integrator::Solver {
  public:
   DormandPrinceSolver(const PlantModel& model, const Eigen::VectorXd& command,
                       const IntegratorParams& params)
-      : SundialsSolver(model, command) {
-    erk_ = ERKStepCreate(right_hand_side, 0.0, y_, context_);
-    if (erk_ == nullptr) throw std::runtime_error("SUNDIALS: ERKStepCreate failed");
-    check(ERKStepSetUserData(erk_, this), "ERKStepSetUserData");
-    check(ERKStepSetTableNum(erk_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
-    // Outputs inside a step (the 1 kHz truth grid) come from the cubic Hermite interpolant through
-    // the step's end values and slopes, which ARKODE already holds. The default degree 5 evaluates
-    // the right-hand side again at every output: twice the cost of a Citation period (20.4 against
-    // 10.5 evaluations, bench/components_bench.cpp). The cubic's error, h^4/384 max|y''''| with
-    // h <= 10 ms, is at most 2e-7 of the amplitude of the fastest state (the 13 rad/s actuator),
-    // four orders below seed 000 Table 2's smallest noise on it (tests/plant/integrator_test.cpp
-    // checks the bound). The state carried from period to period is the interpolant at its own
-    // node, the step end, so the integration error itself stays within rtol.
-    check(ERKStepSetInterpolantDegree(erk_, 3), "ERKStepSetInterpolantDegree");
-    check(ERKStepSStolerances(erk_, params.rtol, params.atol), "ERKStepSStolerances");
-    check(ERKStepSetMaxNumSteps(erk_, params.max_internal_steps), "ERKStepSetMaxNumSteps");
-    if (params.max_step_s > 0)
-      check(ERKStepSetMaxStep(erk_, params.max_step_s), "ERKStepSetMaxStep");
+      : model_(model),
+        command_(command),
+        rtol_(params.rtol),
+        atol_(params.atol),
+        max_steps_(params.max_internal_steps),
+        inverse_max_step_(params.max_step_s > 0 ? 1.0 / params.max_step_s : 0.0) {
+    const Eigen::Index n = model.state_size();
+    for (Eigen::VectorXd* v : {&y_, &yn_, &y_old_, &f_old_, &weights_, &work_}) v->resize(n);
+    for (Eigen::VectorXd& k : k_) k.resize(n);
   }
-  ~DormandPrinceSolver() override { ERKStepFree(&erk_); }
+
+  Eigen::Map<Eigen::VectorXd> state() override { return {y_.data(), y_.size()}; }
   void start(Nanoseconds t) override {
-    check(ERKStepReset(erk_, ns_to_seconds(t), y_), "ERKStepReset");
+    tn_ = t_current_ = ns_to_seconds(t);
+    yn_ = y_;
+    restarted_ = true;
   }
-  int evolve(Nanoseconds t_out, Nanoseconds t_stop, double& t_reached_s) override {
-    check(ERKStepSetStopTime(erk_, ns_to_seconds(t_stop)), "ERKStepSetStopTime");
-    return ERKStepEvolve(erk_, ns_to_seconds(t_out), y_, &t_reached_s, ARK_NORMAL);
+  int evolve(Nanoseconds t_out_ns, Nanoseconds t_stop_ns, double& t_reached_s) override;
+  std::string flag_name(int flag) const override {
+    switch (flag) {
+      case kTooMuchWork:
+        return "more than plant.integrator.max_internal_steps steps in one call";
+      case kErrorTestFailures:
+        return "the error test failed " + std::to_string(kMaxErrorTestFailures) +
+               " times on one step";
+      case kRhsNotFinite:
+        return "the right-hand side is not finite";
+      default:
+        return "Dormand-Prince flag " + std::to_string(flag);
+    }
   }
-  std::string flag_name(int flag) const override { return ERKStepGetReturnFlagName(flag); }
+  long rhs_evaluations() const override { return rhs_evaluations_; }
 
  private:
-  void* erk_ = nullptr;
+  enum Flag : int { kSuccess = 0, kTooMuchWork = -1, kErrorTestFailures = -2, kRhsNotFinite = -3 };
+  static constexpr int kStages = 7;
+  // The tableau (Dormand & Prince 1980, RK5(4)7M): nodes c, coefficients a, fifth-order weights
+  // b (b_7 = 0), fourth-order weights b^.
+  static constexpr double kC[kStages] = {0.0,       1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0,
+                                         8.0 / 9.0, 1.0,       1.0};
+  static constexpr double kA[kStages][kStages - 1] = {
+      {},
+      {1.0 / 5.0},
+      {3.0 / 40.0, 9.0 / 40.0},
+      {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0},
+      {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
+      {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0},
+      {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0}};
+  static constexpr double kB[kStages] = {
+      35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0};
+  static constexpr double kBHat[kStages] = {
+      5179.0 / 57600.0, 0.0,       7571.0 / 16695.0, 393.0 / 640.0, -92097.0 / 339200.0,
+      187.0 / 2100.0,   1.0 / 40.0};
+  static constexpr double kEmbeddingOrder = 4;
+  // ARKODE ERKStep's defaults (ERKStepSetDefaults; arkode_adapt_impl.h, arkode_impl.h).
+  static constexpr double kK1 = 0.8, kK2 = 0.31, kBias = 1.2, kSafety = 0.99, kGrowth = 25.0;
+  static constexpr double kFirstGrowth = 10000.0, kFailureShrink = 0.3, kMinShrink = 0.1;
+  static constexpr double kKeepLower = 1.0, kKeepUpper = 1.5;
+  static constexpr int kMaxErrorTestFailures = 7, kFailuresBeforeShrink = 2;
+  static constexpr double kTinyError = 1.0e-10;
+  static constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
+  static constexpr double kFuzz = 100.0;
+
+  bool derivatives(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
+    ++rhs_evaluations_;
+    model_.derivatives(t, y, command_, f);
+    return f.allFinite();
+  }
+  void set_weights() { weights_ = ((rtol_ * yn_.array().abs()) + atol_).inverse().matrix(); }
+  // Summed in order, as ARKODE does (a vectorised reduction would reassociate).
+  double weighted_rms(const Eigen::VectorXd& v) const {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      const double product = v[i] * weights_[i];
+      sum += product * product;
+    }
+    return std::sqrt(sum / static_cast<double>(v.size()));
+  }
+  // c_0 k_0 + ... + c_{n-1} k_{n-1}, evaluated left to right for each element as ARKODE's linear
+  // combinations are: Eigen evaluates the sum element by element (two at a time), not reassociated.
+  template <int... J>
+  auto combination(const double* c, std::integer_sequence<int, J...>) const {
+    return (... + (c[J] * k_[J]));
+  }
+  template <int Terms>
+  auto combination(const double* c) const {
+    return combination(c, std::make_integer_sequence<int, Terms>{});
+  }
+  // The cubic Hermite interpolant over the last step [tn - h, tn] (y_old_, f_old_ at its start,
+  // yn_, k_[0] at its end), at tau = (t - tn) / h in [-1, 0].
+  void interpolate(double t, Eigen::VectorXd& out) const {
+    const double tau = (t - t_current_) / h_;
+    const double tau2 = tau * tau, tau3 = tau * tau2;
+    const double old_value = 3.0 * tau2 + 2.0 * tau3;
+    const double new_value = 1.0 - 3.0 * tau2 - 2.0 * tau3;
+    const double old_slope = h_ * (tau2 + tau3);
+    const double new_slope = h_ * (tau + 2.0 * tau2 + tau3);
+    out.noalias() = old_value * y_old_ + new_value * yn_ + old_slope * f_old_ + new_slope * k_[0];
+  }
+  int initial_step(double t_out);
+  // Stages Stage to 7 of a step from tn_ with h_ (the first is k_[0]).
+  template <int Stage>
+  int stages_from() {
+    if constexpr (Stage < kStages) {
+      t_current_ = tn_ + kC[Stage] * h_;
+      double c[Stage];
+      for (int j = 0; j < Stage; ++j) c[j] = h_ * kA[Stage][j];
+      y_.noalias() = combination<Stage>(c) + yn_;
+      if (!derivatives(t_current_, y_, k_[Stage])) return kRhsNotFinite;
+      return stages_from<Stage + 1>();
+    } else {
+      return kSuccess;
+    }
+  }
+  int take_step(double& dsm);
+  void adapt(double dsm);
+  bool at_stop(double t_stop) const {
+    return std::abs(t_current_ - t_stop) <=
+           kFuzz * kUnitRoundoff * (std::abs(t_current_) + std::abs(h_));
+  }
+  void limit_to_stop(double t_stop) {
+    if ((t_current_ + h_next_ - t_stop) * h_ > 0) {
+      h_next_ = (t_stop - t_current_) * (1.0 - 4.0 * kUnitRoundoff);
+      eta_ = h_next_ / h_;
+    }
+  }
+  // After a step: an output inside it is interpolated, the stop time returns its state.
+  bool output_ready(double t_out, double t_stop, double& t_reached_s) {
+    if ((t_current_ - t_out) * h_ >= 0) {
+      interpolate(t_out, y_);
+      t_reached_s = t_out;
+      return true;
+    }
+    if (at_stop(t_stop)) {
+      interpolate(t_stop, y_);
+      t_reached_s = t_stop;
+      return true;
+    }
+    limit_to_stop(t_stop);
+    return false;
+  }
+  int fail(int flag, double& t_reached_s) {
+    y_ = yn_;
+    t_reached_s = t_current_;
+    return flag;
+  }
+
+  const PlantModel& model_;
+  const Eigen::VectorXd& command_;
+  double rtol_, atol_;
+  long max_steps_;
+  double inverse_max_step_;
+  // y_: the output and the stages' scratch; yn_ the solution at tn_ and k_[0] = f(tn_, yn_);
+  // y_old_, f_old_: the same at the last step's start, for the interpolant.
+  Eigen::VectorXd y_, yn_, y_old_, f_old_, weights_, work_;
+  std::array<Eigen::VectorXd, kStages> k_;
+  double tn_ = 0, t_current_ = 0;
+  // h_: the last step; h_next_ = eta_ h_ the next one.
+  double h_ = 0, h_next_ = 0, eta_ = 1, max_growth_ = kFirstGrowth;
+  double previous_error_ = 1.0;  // bias dsm of the last accepted step, 1 before the first
+  bool first_step_chosen_ = false;
+  bool restarted_ = true;
+  long rhs_evaluations_ = 0;
 };
+
+int DormandPrinceSolver::initial_step(double t_out) {
+  // arkHin with arkUpperBoundH0: at most a tenth of the distance to the output, and no forward
+  // Euler step changing a component by more than a tenth of its size plus its tolerance.
+  const double distance = std::abs(t_out - t_current_);
+  const double round = kUnitRoundoff * std::max(std::abs(t_current_), std::abs(t_out));
+  const double lower = 100.0 * round;
+  double inverse_upper = 0.0;
+  for (Eigen::Index i = 0; i < yn_.size(); ++i) {
+    const double scale = 1.0 / weights_[i] + 0.1 * std::abs(yn_[i]);
+    inverse_upper = std::max(inverse_upper, std::abs(k_[0][i]) / scale);
+  }
+  double upper = 0.1 * distance;
+  if (upper * inverse_upper > 1.0) upper = 1.0 / inverse_upper;
+  double guess = std::sqrt(lower * upper);
+  if (upper < lower) {
+    h_ = guess;
+    return kSuccess;
+  }
+  double proposed = guess;
+  constexpr int kIterations = 4;
+  for (int iteration = 1; iteration <= kIterations; ++iteration) {
+    for (Eigen::Index i = 0; i < yn_.size(); ++i) y_[i] = guess * k_[0][i] + yn_[i];
+    if (!derivatives(t_current_ + guess, y_, work_)) return kRhsNotFinite;
+    const double inverse_guess = 1.0 / guess;
+    for (Eigen::Index i = 0; i < yn_.size(); ++i) work_[i] = inverse_guess * (work_[i] - k_[0][i]);
+    const double second_derivative = weighted_rms(work_);
+    proposed = second_derivative * upper * upper > 2.0 ? std::sqrt(2.0 / second_derivative)
+                                                       : std::sqrt(guess * upper);
+    if (iteration == kIterations) break;
+    const double ratio = proposed / guess;
+    if (ratio > 0.5 && ratio < 2.0) break;
+    if (iteration > 1 && ratio > 2.0) {
+      proposed = guess;
+      break;
+    }
+    guess = proposed;
+  }
+  h_ = std::clamp(0.5 * proposed, lower, upper);
+  return kSuccess;
+}
+
+int DormandPrinceSolver::take_step(double& dsm) {
+  if (const int flag = stages_from<1>(); flag != kSuccess) return flag;
+  double c[kStages];
+  for (int j = 0; j < kStages; ++j) c[j] = h_ * kB[j];
+  y_.noalias() = combination<kStages>(c) + yn_;
+  for (int j = 0; j < kStages; ++j) c[j] = h_ * (kB[j] - kBHat[j]);
+  work_.noalias() = combination<kStages>(c);
+  dsm = weighted_rms(work_);
+  return kSuccess;
+}
+
+void DormandPrinceSolver::adapt(double dsm) {
+  // arkAdapt with arkAdaptPI; an explicit method without a stability limit of its own.
+  const double error = std::max(kBias * dsm, kTinyError);
+  const double previous = std::max(previous_error_, kTinyError);
+  double h_accepted =
+      h_ * std::pow(error, -kK1 / kEmbeddingOrder) * std::pow(previous, kK2 / kEmbeddingOrder);
+  h_accepted *= kSafety;
+  h_accepted = std::min(std::abs(h_accepted), std::abs(max_growth_ * h_));
+  h_accepted = std::max(h_accepted, std::abs(kMinShrink * h_));
+  // ARKODE's comparison margins (ONEMSM, ONEPSM).
+  if (dsm <= 1.0 && h_accepted > h_ * kKeepLower * 0.999999 &&
+      h_accepted < h_ * kKeepUpper * 1.000001)
+    h_accepted = h_;
+  eta_ = h_accepted / h_;
+  eta_ /= std::max(1.0, std::abs(h_) * inverse_max_step_ * eta_);
+}
+
+int DormandPrinceSolver::evolve(Nanoseconds t_out_ns, Nanoseconds t_stop_ns, double& t_reached_s) {
+  const double t_out = ns_to_seconds(t_out_ns);
+  const double t_stop = ns_to_seconds(t_stop_ns);
+  if (restarted_) {
+    // arkInitialSetup after ERKStepReset: the slope at the new start, then the step size.
+    restarted_ = false;
+    set_weights();
+    if (!derivatives(tn_, yn_, k_[0])) return fail(kRhsNotFinite, t_reached_s);
+    if (!first_step_chosen_) {
+      if (const int flag = initial_step(t_out); flag != kSuccess) return fail(flag, t_reached_s);
+      max_growth_ = kFirstGrowth;
+      const double ratio = std::abs(h_) * inverse_max_step_;
+      if (ratio > 1.0) h_ /= ratio;
+      if ((t_current_ + h_ - t_stop) * h_ > 0)
+        h_ = (t_stop - t_current_) * (1.0 - 4.0 * kUnitRoundoff);
+      first_step_chosen_ = true;
+      eta_ = 1.0;
+      h_next_ = h_;
+    } else {
+      limit_to_stop(t_stop);
+    }
+  } else if (output_ready(t_out, t_stop, t_reached_s)) {
+    return kSuccess;  // arkStopTests: within the last step
+  }
+
+  for (long steps = 0;; ++steps) {
+    set_weights();
+    if (steps >= max_steps_) return fail(kTooMuchWork, t_reached_s);
+    if (h_next_ != h_) h_ *= eta_;
+    double dsm = 0;
+    for (int failures = 0;;) {
+      if (const int flag = take_step(dsm); flag != kSuccess) return fail(flag, t_reached_s);
+      adapt(dsm);
+      const bool accepted = dsm <= 1.0;
+      if (!accepted) {
+        if (++failures == kMaxErrorTestFailures) return fail(kErrorTestFailures, t_reached_s);
+        max_growth_ = 1.0;
+        if (failures >= kFailuresBeforeShrink) eta_ = std::min(eta_, kFailureShrink);
+      }
+      eta_ = std::min(eta_, max_growth_);
+      eta_ /= std::max(1.0, std::abs(h_) * inverse_max_step_ * eta_);
+      if (accepted) break;
+      h_ *= eta_;
+      h_next_ = h_;
+    }
+    // arkCompleteStep: the interpolant moves on to the new step, whose last stage is the next
+    // step's first.
+    t_current_ = tn_ + h_;
+    if (at_stop(t_stop)) t_current_ = t_stop;
+    y_old_.swap(yn_);
+    yn_ = y_;
+    f_old_.swap(k_[0]);
+    k_[0].swap(k_[kStages - 1]);
+    previous_error_ = dsm * kBias;
+    tn_ = t_current_;
+    h_next_ = h_ * eta_;
+    max_growth_ = kGrowth;
+    if (output_ready(t_out, t_stop, t_reached_s)) return kSuccess;
+  }
+}
 
 // x' = A x + B u_c with u_c held over [t, t + h] has the solution x(t + h) = Phi(h) x(t) + Gamma(h)
 // u_c, Phi(h) = e^{A h}, Gamma(h) = (integral over [0, h] of e^{A s} ds) B. Van Loan (1978, IEEE

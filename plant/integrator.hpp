@@ -1,12 +1,14 @@
-// Integration of a PlantModel between switching instants (SUNDIALS 6.4: CVODE, ARKODE).
+// Integration of a PlantModel between switching instants (SUNDIALS 6.4 CVODE, an own
+// Dormand-Prince).
 //
 // The command is held constant inside each call (zero-order hold). The solver stops exactly at the
 // interval end (stop time) and is restarted only when the held command changed, i.e. when the input
 // jumped; otherwise it continues with its step-size history. Method and tolerances from config:
 //   plant.integrator.method   adams: CVODE Adams-Moulton, fixed-point iteration (non-stiff)
 //                             bdf: CVODE BDF, Newton with a dense solver (stiff)
-//                             dormand_prince: ARKODE ERKStep, explicit Dormand-Prince 5(4), the
-//                               method of MATLAB's ode45 and Simulink's default solver (non-stiff)
+//                             dormand_prince: explicit Dormand-Prince 5(4), the method of MATLAB's
+//                               ode45 and Simulink's default solver (non-stiff), with ARKODE
+//                               ERKStep's step control (integrator.cpp)
 //                             exact: the matrix exponential of a linear time-invariant model
 //                               (PlantModel::linear_system), exact to rounding; tolerances unused
 //   plant.integrator.rtol     relative tolerance

@@ -3,12 +3,16 @@
 // u_c] obeys z' = A z while u_c is held, so z(t + s) = exp(A s) z(t) (zero-order hold).
 #include "plant/integrator.hpp"
 
+#include <arkode/arkode_erkstep.h>
 #include <gtest/gtest.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "plant/citation/citation_model.hpp"
 #include "plant/linear/linear_model.hpp"
 
 namespace indisim::plant {
@@ -179,6 +183,103 @@ TEST(DormandPrince, OutputsInsideAPeriodAreWithinTheCubicHermiteErrorBound) {
       });
   EXPECT_LT(largest_error, bound);
   EXPECT_GT(largest_error, 0.0);  // outputs inside a step are interpolated, not step ends
+}
+
+// ARKODE ERKStep (SUNDIALS 6.4) driven as the plant runner drives an integrator: the Dormand-Prince
+// table with its default step control, cubic Hermite outputs, a stop time at every period end and
+// ERKStepReset at every command jump. The reference the own Dormand-Prince solver is compared with.
+class ArkodeDormandPrince {
+ public:
+  ArkodeDormandPrince(const PlantModel& model, double rtol, double atol, const Eigen::VectorXd& x0)
+      : model_(model), command_(model.initial_command()) {
+    SUNContext_Create(nullptr, &context_);
+    y_ = N_VNew_Serial(model.state_size(), context_);
+    state() = x0;
+    erk_ = ERKStepCreate(right_hand_side, 0.0, y_, context_);
+    ERKStepSetUserData(erk_, this);
+    ERKStepSetTableNum(erk_, ARKODE_DORMAND_PRINCE_7_4_5);
+    ERKStepSetInterpolantDegree(erk_, 3);
+    ERKStepSStolerances(erk_, rtol, atol);
+  }
+  ~ArkodeDormandPrince() {
+    ERKStepFree(&erk_);
+    N_VDestroy(y_);
+    SUNContext_Free(&context_);
+  }
+  ArkodeDormandPrince(const ArkodeDormandPrince&) = delete;
+  ArkodeDormandPrince& operator=(const ArkodeDormandPrince&) = delete;
+
+  void jump(Nanoseconds t, const Eigen::VectorXd& command) {
+    command_ = command;
+    ERKStepReset(erk_, ns_to_seconds(t), y_);
+  }
+  Eigen::Map<Eigen::VectorXd> advance(Nanoseconds t_out, Nanoseconds t_stop) {
+    double reached = 0;
+    ERKStepSetStopTime(erk_, ns_to_seconds(t_stop));
+    EXPECT_GE(ERKStepEvolve(erk_, ns_to_seconds(t_out), y_, &reached, ARK_NORMAL), 0);
+    return state();
+  }
+  long rhs_evaluations() const { return rhs_evaluations_; }
+
+ private:
+  Eigen::Map<Eigen::VectorXd> state() {
+    return {N_VGetArrayPointer(y_), static_cast<Eigen::Index>(model_.state_size())};
+  }
+  static int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
+    auto* self = static_cast<ArkodeDormandPrince*>(user_data);
+    ++self->rhs_evaluations_;
+    const auto n = static_cast<Eigen::Index>(self->model_.state_size());
+    Eigen::Map<Eigen::VectorXd> derivative(N_VGetArrayPointer(ydot), n);
+    self->model_.derivatives(t, Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), n),
+                             self->command_, derivative);
+    return 0;
+  }
+  const PlantModel& model_;
+  Eigen::VectorXd command_;
+  SUNContext context_ = nullptr;
+  N_Vector y_ = nullptr;
+  void* erk_ = nullptr;
+  long rhs_evaluations_ = 0;
+};
+
+// The Dormand-Prince method is ARKODE ERKStep's to the bit (tolerance zero: the same operations in
+// the same order) on the Citation (18 states, trimmed at 100 m/s and 6000 m) under an elevator and
+// aileron command that jumps at every 10 ms period, with the eleven outputs per period of the 1 kHz
+// truth grid, and on the linear plant: every output, and the number of right-hand sides, equal. So
+// the step control (error weights, PI controller, rejected steps, the first step's estimate), the
+// restart at each jump, the stop time and the Hermite outputs are ARKODE's.
+TEST(DormandPrince, EveryOutputIsArkodeErkStepsToTheBit) {
+  const citation::CitationModel citation(citation::CitationParams{}, nullptr);
+  const ExactLinear linear;
+  for (const PlantModel* model :
+       {static_cast<const PlantModel*>(&citation), static_cast<const PlantModel*>(&linear.model)}) {
+    IntegratorParams params;
+    params.method = IntegrationMethod::dormand_prince;
+    params.rtol = 1e-8;
+    params.atol = 1e-10;
+    Integrator own(*model, params);
+    const Eigen::VectorXd x0 = model->initial_state();
+    own.reset(0, x0);
+    ArkodeDormandPrince arkode(*model, params.rtol, params.atol, x0);
+    Eigen::VectorXd x(x0.size());
+    constexpr int kOutputs = 10;
+    for (int k = 0; k < kPeriods; ++k) {
+      Eigen::VectorXd command = model->initial_command();
+      command(0) += 0.02 * command_at(k);
+      command(command.size() > 1 ? 1 : 0) += 0.01 * command_at(k + 7);
+      own.hold_command(std::span<const double>(command.data(), command.size()));
+      const Nanoseconds t_start = k * kPeriod;
+      arkode.jump(t_start, command);
+      for (int j = 1; j <= kOutputs; ++j) {
+        const Nanoseconds t = t_start + kPeriod * j / kOutputs;
+        ASSERT_FALSE(own.advance(t, t_start + kPeriod, x));
+        const Eigen::VectorXd reference = arkode.advance(t, t_start + kPeriod);
+        for (Eigen::Index i = 0; i < x.size(); ++i)
+          ASSERT_EQ(x(i), reference(i)) << "state " << i << " period " << k << " output " << j;
+      }
+    }
+    EXPECT_EQ(own.rhs_evaluations(), arkode.rhs_evaluations());
+  }
 }
 
 }  // namespace
