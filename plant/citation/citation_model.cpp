@@ -80,6 +80,7 @@ struct CitationModel::Evaluation {
   Eigen::Matrix3d body_to_earth;
   Eigen::Quaterniond unit_attitude;  // body -> NED
   Eigen::Vector3d specific_force;    // m/s^2, body
+  Eigen::Vector3d earth_velocity;    // m/s, NED, ground-relative
   double airspeed = 0;               // m/s
   double alpha = 0;                  // rad
   double beta = 0;                   // rad
@@ -115,7 +116,7 @@ CitationModel::CitationModel(const CitationParams& params, const Disturbances* d
 }
 
 void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vector3d& command,
-                             bool with_disturbances, Evaluation& out) const {
+                             bool with_disturbances, bool state_derivative, Evaluation& out) const {
   const CitationGeometry& geometry = params_.geometry;
   const CitationAeroDerivatives& aero = params_.aero;
   const double mass = params_.mass.mass;
@@ -202,6 +203,9 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
       alpha_rate(air_velocity, acceleration_static + omega.cross(disturbance.wind_body)) /
       (1.0 - alpha_rate(air_velocity, acceleration_per_alpha_dot));
   out.specific_force = specific_force_static + alpha_dot * acceleration_per_alpha_dot;
+  out.earth_velocity = out.body_to_earth * velocity;
+  // The truth needs no more: skipping the state derivative saves an eighth of each truth sample.
+  if (!state_derivative) return;
 
   const Eigen::Vector3d aero_moment(dynamic_pressure_area * geometry.span * Cl,
                                     dynamic_pressure_area * geometry.chord *
@@ -210,7 +214,7 @@ void CitationModel::evaluate(double t_s, const StateVector& x, const Eigen::Vect
   const Eigen::Vector3d moment = aero_moment + disturbance.moment;
 
   StateVector& xdot = out.xdot;
-  xdot.segment<3>(kNorth) = out.body_to_earth * velocity;
+  xdot.segment<3>(kNorth) = out.earth_velocity;
   xdot.segment<3>(kU) = acceleration_static + alpha_dot * acceleration_per_alpha_dot;
   // Seed 000 eq. (17): omega_dot = I^-1 (M - omega x I omega).
   xdot.segment<3>(kP) = inverse_inertia_ * (moment - omega.cross(inertia_ * omega));
@@ -277,7 +281,7 @@ void CitationModel::derivatives(double t_s, const Eigen::Ref<const Eigen::Vector
                                 const Eigen::Ref<const Eigen::VectorXd>& command,
                                 Eigen::Ref<Eigen::VectorXd> xdot) const {
   Evaluation evaluation;
-  evaluate(t_s, x, command, true, evaluation);
+  evaluate(t_s, x, command, true, true, evaluation);
   xdot = evaluation.xdot;
 }
 
@@ -285,7 +289,7 @@ void CitationModel::outputs(double t_s, const Eigen::Ref<const Eigen::VectorXd>&
                             const Eigen::Ref<const Eigen::VectorXd>& command,
                             Eigen::Ref<Eigen::VectorXd> y) const {
   Evaluation evaluation;
-  evaluate(t_s, x, command, true, evaluation);
+  evaluate(t_s, x, command, true, false, evaluation);
   y.segment<3>(kTruthP) = x.segment<3>(kP);
   // Only the truth needs the Euler angles (three inverse trigonometric functions): the derivatives
   // use the quaternion.
@@ -296,7 +300,7 @@ void CitationModel::outputs(double t_s, const Eigen::Ref<const Eigen::VectorXd>&
   y.segment<3>(kTruthAx) = evaluation.specific_force;
   y[kTruthNy] = evaluation.specific_force.y() / params_.atmosphere.g0;
   y.segment<3>(kTruthX) = x.segment<3>(kNorth);
-  y.segment<3>(kTruthVx) = evaluation.xdot.segment<3>(kNorth);
+  y.segment<3>(kTruthVx) = evaluation.earth_velocity;
   y.segment<3>(kTruthDeltaA) = evaluation.surfaces;
   y[kTruthThrust] = x[kThrust];
   y[kTruthH] = -x[kDown];
@@ -361,7 +365,7 @@ TrimResult CitationModel::trim_level_flight(double airspeed_m_s, double altitude
   auto residual = [&](const Eigen::Vector3d& unknowns) {
     const StateVector x = level_flight_state(unknowns[0], unknowns[1], unknowns[2] * thrust_scale,
                                              airspeed_m_s, altitude_m);
-    evaluate(0.0, x, Eigen::Vector3d(0.0, unknowns[1], 0.0), false, evaluation);
+    evaluate(0.0, x, Eigen::Vector3d(0.0, unknowns[1], 0.0), false, true, evaluation);
     return Eigen::Vector3d(evaluation.xdot[kU], evaluation.xdot[kW], evaluation.xdot[kQ]);
   };
 
@@ -388,7 +392,7 @@ TrimResult CitationModel::trim_level_flight(double airspeed_m_s, double altitude
   result.state =
       level_flight_state(result.alpha, result.delta_e, result.thrust, airspeed_m_s, altitude_m);
   result.command = Eigen::Vector3d(0.0, result.delta_e, 0.0);
-  evaluate(0.0, result.state, result.command, false, evaluation);
+  evaluate(0.0, result.state, result.command, false, true, evaluation);
   result.residual_accelerations << evaluation.xdot.segment<3>(kU), evaluation.xdot.segment<3>(kP);
   result.converged = result.residual_accelerations.lpNorm<Eigen::Infinity>() <= kTrimTolerance;
   return result;
@@ -415,7 +419,7 @@ RigidBodyLinearisation CitationModel::linearise(const TrimResult& operating_poin
     x[kQuatY] = attitude.y();
     x[kQuatZ] = attitude.z();
     x.segment<3>(kDeltaA) = delta;
-    evaluate(0.0, x, delta, false, evaluation);
+    evaluate(0.0, x, delta, false, true, evaluation);
     const double phi = z[6], theta = z[7], q = z[4], r = z[5];
     const double lateral_rate = q * std::sin(phi) + r * std::cos(phi);
     RigidBodyVector z_dot;

@@ -126,8 +126,10 @@ class CitationModel final : public PlantModel {
 
  private:
   struct Evaluation;
+  /// The forces, air data and, when `state_derivative`, xdot (outputs need only the former).
   void evaluate(double t_s, const Eigen::Matrix<double, kStateSize, 1>& x,
-                const Eigen::Vector3d& command, bool with_disturbances, Evaluation& out) const;
+                const Eigen::Vector3d& command, bool with_disturbances, bool state_derivative,
+                Evaluation& out) const;
   Eigen::Matrix<double, kStateSize, 1> level_flight_state(double alpha, double delta_e,
                                                           double thrust, double airspeed,
                                                           double altitude) const;
