@@ -90,6 +90,23 @@ class Statement {
   sqlite3_stmt* statement_ = nullptr;
 };
 
+// While alive, the statements on `db` read one snapshot of the store: a read transaction (a
+// savepoint, so that it also nests in a transaction already open). Released after the statements
+// declared after it are finalised.
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(sqlite3* db) : db_(db) {
+    if (sqlite3_exec(db_, "SAVEPOINT read_snapshot", nullptr, nullptr, nullptr) != SQLITE_OK)
+      fail_on(db_, last_error(db_));
+  }
+  ~ReadSnapshot() { sqlite3_exec(db_, "RELEASE read_snapshot", nullptr, nullptr, nullptr); }
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+
+ private:
+  sqlite3* db_;
+};
+
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
@@ -273,6 +290,10 @@ void ResultStore::insert_all(const std::vector<StoredRun>& runs) {
 }
 
 std::vector<StoredRun> ResultStore::rows() const {
+  // The four queries see the same rows: each on its own would also see the rows another
+  // connection (a batch running meanwhile) committed after the one before, values of a run it did
+  // not return.
+  const ReadSnapshot snapshot(db_);
   std::vector<StoredRun> out;
   std::map<std::int64_t, std::size_t> position_of;
   Statement runs(

@@ -2,10 +2,12 @@
 // progress.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "orchestrator/batch/progress.hpp"
 #include "orchestrator/batch/report.hpp"
@@ -90,6 +92,46 @@ TEST_F(StoreDir, InsertAllStoresEveryRowOrNone) {
   const auto rows = store.rows();
   EXPECT_EQ(rows[2].seed, make_run(2, 0.75).seed);
   EXPECT_EQ(rows[2].diagnostics, make_run(2, 0.75).diagnostics);
+}
+
+// A batch inserts rows while another process reads its store (a test or a script watching the
+// batch's progress): every row read has all its values, metrics and diagnostics, since rows() reads
+// the runs and their side tables in one snapshot; each query on its own would see the rows
+// committed between them, values of a run the first query did not see. The store starts with 2000
+// rows, so that each read lasts milliseconds, and the writer commits a row after another until the
+// reader has read 10 times.
+TEST_F(StoreDir, RowsReadWhileAnotherConnectionInsertsAreWhole) {
+  constexpr std::uint64_t kRows = 2000;
+  {
+    std::vector<StoredRun> runs;
+    for (std::uint64_t i = 0; i < kRows; ++i) runs.push_back(make_run(i, 0.5));
+    ResultStore(dir_).insert_all(runs);
+  }
+  std::atomic<int> reads{0};
+  std::thread writer([&] {
+    ResultStore store(dir_);
+    for (std::uint64_t i = kRows; reads < 10 && i < 10 * kRows; ++i) store.insert(make_run(i, 0.5));
+  });
+  const ResultStore reader(dir_);
+  std::size_t partial = 0, seen = 0;
+  std::string error;
+  while (reads < 10) {
+    try {
+      const auto rows = reader.rows();
+      for (const auto& row : rows) {
+        partial += row.varied.size() != 2 || row.metrics.size() != 4 || row.diagnostics.size() != 2;
+      }
+      seen = rows.size();
+    } catch (const std::exception& thrown) {
+      error = thrown.what();
+      reads = 10;  // the writer stops too
+    }
+    ++reads;
+  }
+  writer.join();
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(partial, 0u);
+  EXPECT_GT(seen, kRows) << "no insert fell within the reads";
 }
 
 TEST_F(StoreDir, CsvColumnsFollowTheContractOrder) {
