@@ -23,6 +23,19 @@
      observe: a reader that only watches the step traffic (indisim echo): BEST_EFFORT, so the writers
               neither wait for its acknowledgements nor repair what it misses; it never slows a run.
      control: run control and summaries: RELIABLE, TRANSIENT_LOCAL (late joiners get the run), KEEP_LAST 8.
+     Writer memory (historyMemoryPolicy): by default Fast DDS allocates every sample a writer keeps at the
+              largest size its type can describe (unbounded sequences and strings counted at 100 elements
+              and 255 bytes: about 267 kB for RunControl, 54 kB for StepGrant, for samples of 0.1 to a few kB)
+              and keeps that memory for reuse, so a writer holds the most samples it ever kept at once, at
+              that size each. A lane's run control writer keeps the samples of ended runs until it can
+              unregister their instances, and its grant writer every grant not yet acknowledged, which
+              under load add up to hundreds of samples (preallocated: 330 MB in the batch process after 3000
+              runs at load 20). So the control writers allocate each sample at its own size and free it when it
+              leaves the history (DYNAMIC, a few samples a run), and the step writers, which write every
+              step, allocate at the size needed and reuse (DYNAMIC_REUSABLE: nothing allocated per step
+              once the largest number in flight was reached). The readers keep the default: with DYNAMIC
+              readers, Fast DDS 2.9.1 lost run control samples (components of a batch lane never became
+              ready).
      status:  component status/heartbeat: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (only the newest matters);
               the reader keeps 2: a component unregisters a run's status instance right after its final
               status (in one process at once), and the unregistration, a change of the instance like any
@@ -62,6 +75,7 @@
         <nackSupressionDuration><sec>0</sec><nanosec>50000000</nanosec></nackSupressionDuration>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="step">
       <topic>
@@ -135,6 +149,7 @@
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
+      <historyMemoryPolicy>DYNAMIC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="control">
       <topic>

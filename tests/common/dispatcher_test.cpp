@@ -1,6 +1,5 @@
 // The dispatcher's ordering guarantees, without DDS.
 #include <gtest/gtest.h>
-#include <malloc.h>
 
 #include <atomic>
 #include <chrono>
@@ -8,6 +7,7 @@
 #include <thread>
 
 #include "common/dds/dispatcher.hpp"
+#include "tests/heap_in_use.hpp"
 
 namespace indisim::dds {
 namespace {
@@ -51,23 +51,6 @@ TEST(Dispatcher, WorkFromOtherThreadsRunsDuringALongLocalChain) {
   dispatcher.stop();
   ASSERT_GE(heartbeat.ran_at_.load(), 0);
   EXPECT_LT(heartbeat.ran_at_.load(), 400);
-}
-
-// Heap bytes in use: small blocks and the ones glibc maps on their own (a large array). Under
-// AddressSanitizer (scripts/test --sanitize) glibc's allocator is not the one in use, and its
-// figures stay at zero: the sanitizer's allocator counts instead.
-#if defined(__SANITIZE_ADDRESS__)
-// The sanitizer runtime's public interface (sanitizer/allocator_interface.h, which gcc does not
-// ship; the runtime exports the function).
-extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
-#endif
-std::size_t heap_in_use() {
-#if defined(__SANITIZE_ADDRESS__)
-  return __sanitizer_get_current_allocated_bytes();
-#else
-  const struct mallinfo2 info = mallinfo2();
-  return info.uordblks + info.hblkhd;
-#endif
 }
 
 // A chain of work without pause that notes the heap in use at its last link.
