@@ -16,10 +16,13 @@ set(INDISIM_IDL_TYPES
   ComponentStatus
   ConfigBlock
   ControllerWriter
+  LaneOrder
   LaneRequest
+  LaneResult
   LaneState
   MeasurementFrame
   MeasurementFrames
+  NamedValue
   RunControl
   RunFacts
   RunSummary

@@ -1,6 +1,8 @@
 #include "orchestrator/in_process_components.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 
 #include "common/component_names.hpp"
 #include "controller/node/controller_node.hpp"
@@ -54,6 +56,36 @@ InProcessComponents::~InProcessComponents() {
 bool InProcessComponents::shut_down() const {
   return std::all_of(nodes_.begin(), nodes_.end(),
                      [](const auto& node) { return node->state() == dds::NodeState::shut_down; });
+}
+
+SessionNodes::SessionNodes(const Options& options)
+    : session_(options.session),
+      dispatcher_(options.in_process ? dds::Dispatcher::Mode::dedicated_thread
+                                     : dds::Dispatcher::Mode::inline_in_listener) {
+  if (options.in_process) {
+    dds::NodeOptions node_options;
+    node_options.domain = options.domain;
+    node_options.session = options.session;
+    components_ = std::make_unique<InProcessComponents>(dispatcher_, node_options, true,
+                                                        options.test_slow, options.standby_names);
+  }
+  participant_ = std::make_unique<dds::Participant>(
+      dds::ParticipantOptions{options.domain, options.session, "orchestrator", options.in_process});
+  node_ = std::make_unique<OrchestratorNode>(*participant_, dispatcher_);
+}
+
+SessionNodes::~SessionNodes() {
+  shut_down();
+}
+
+void SessionNodes::shut_down() {
+  if (!node_) return;
+  node_->shutdown(session_);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  dispatcher_.stop();
+  node_.reset();
+  participant_.reset();
+  components_.reset();
 }
 
 }  // namespace indisim::orchestrator

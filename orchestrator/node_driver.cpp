@@ -8,7 +8,6 @@
 #include <thread>
 
 #include "orchestrator/exit_codes.hpp"
-#include "orchestrator/in_process_components.hpp"
 #include "orchestrator/process_supervisor.hpp"
 
 namespace indisim::orchestrator {
@@ -41,26 +40,6 @@ int serve_node(const NodeRequest& request, const std::atomic<int>& interrupt_sig
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   spdlog::info("{} stopping", request.name);
-  return interrupt_signal == SIGINT ? kExitInterrupted : kExitCompleted;
-}
-
-int serve_lane(const dds::NodeOptions& options, const std::atomic<int>& interrupt_signal) {
-  // Fast DDS delivers a sample to a reader in the same process inside the writer's write(): work
-  // run inline would step the next node while the writing node holds its lock. One dispatcher
-  // thread runs every node's work instead, as in `indisim run --mode inprocess`.
-  dds::Dispatcher dispatcher(dds::Dispatcher::Mode::dedicated_thread);
-  // Not local_only: the orchestrator, in the batch process, reads every step topic, so each
-  // writer has a reader elsewhere and the lane's endpoints must use the profiles it uses.
-  auto components = std::make_unique<InProcessComponents>(
-      dispatcher, options, false, std::map<std::string, int>{}, std::vector<std::string>{});
-  spdlog::info("lane serving domain {} session {:08x}", options.domain, options.session);
-  while (interrupt_signal == 0 && !components->shut_down()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  spdlog::info("lane stopping");
-  // No dispatched work may run once a node it belongs to is gone.
-  dispatcher.stop();
-  components.reset();
   return interrupt_signal == SIGINT ? kExitInterrupted : kExitCompleted;
 }
 

@@ -1,6 +1,5 @@
 // One component node alone (`indisim node plant|sensors|controller`): multi-host deployments, the
-// children of `indisim run --mode processes`, hot-plugged controllers; or the nodes of an
-// in-process batch lane together (`indisim node lane`).
+// children of `indisim run --mode processes`, hot-plugged controllers.
 #pragma once
 
 #include <atomic>
@@ -22,11 +21,5 @@ struct NodeRequest {
 /// refuses it (exit 2, naming what is wrong), no run answers a join within join_timeout_s (exit 2)
 /// or a signal arrives (130 for SIGINT, else 0). Polls `interrupt_signal`.
 int serve_node(const NodeRequest& request, const std::atomic<int>& interrupt_signal);
-
-/// The plant, sensors and controller nodes of a batch lane in this process
-/// (InProcessComponents), serving `options.session` for an orchestrator in another process, until
-/// that session shuts down (exit 0) or a signal arrives (130 for SIGINT, else 0). Polls
-/// `interrupt_signal`.
-int serve_lane(const dds::NodeOptions& options, const std::atomic<int>& interrupt_signal);
 
 }  // namespace indisim::orchestrator

@@ -133,20 +133,10 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
   if (request.spawn_components && !request.in_process) {
     spawn_children(supervisor, request, session, *scenario, out_dir / "logs");
   }
-  dds::Dispatcher dispatcher(in_process ? dds::Dispatcher::Mode::dedicated_thread
-                                        : dds::Dispatcher::Mode::inline_in_listener);
-  std::unique_ptr<InProcessComponents> components;
-  if (in_process) {
-    dds::NodeOptions options;
-    options.domain = request.domain;
-    options.session = session;
-    components = std::make_unique<InProcessComponents>(dispatcher, options, true, request.test_slow,
-                                                       scenario->facts.standby_controllers);
-  }
-  auto participant = std::make_unique<dds::Participant>(
-      dds::ParticipantOptions{request.domain, session, "orchestrator", in_process});
-  auto node = std::make_unique<OrchestratorNode>(*participant, dispatcher);
-  node->start(RunSpec{key, scenario, out_dir / "trace.csv", request.pace, run_id, in_process});
+  SessionNodes nodes({request.domain, session, in_process, request.test_slow,
+                      scenario->facts.standby_controllers});
+  OrchestratorNode& node = nodes.orchestrator();
+  node.start(RunSpec{key, scenario, out_dir / "trace.csv", request.pace, run_id, in_process});
 
   RunResult result;
   bool finished = false;
@@ -154,18 +144,18 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
   while (!finished) {
     std::this_thread::sleep_for(std::chrono::milliseconds(request.pace > 0 ? 1 : 5));
     if (interrupt_signal != 0)
-      node->fail(key, "interrupted by signal " + std::to_string(interrupt_signal.load()));
+      node.fail(key, "interrupted by signal " + std::to_string(interrupt_signal.load()));
     if (auto death = supervisor.check()) {
       // A standby that dies only leaves the run without it; if it was in charge, its silence fails
       // the run through the orchestrator's heartbeat watch.
       if (controller_of_component(*death)) {
         spdlog::warn("run {}: {}", run_id, *death);
       } else {
-        node->abandon(key, *death);
+        node.abandon(key, *death);
         component_died = true;
       }
     }
-    for (auto& [finished_key, run_result] : node->poll()) {
+    for (auto& [finished_key, run_result] : node.poll()) {
       result = std::move(run_result);
       finished = true;
     }
@@ -187,13 +177,7 @@ int execute_run(const RunRequest& request, const std::atomic<int>& interrupt_sig
     clean_stale_shared_memory();
     remove_own_shared_memory();
   } else {
-    node->shutdown(session);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    // No dispatched work may run once a node it belongs to is gone: stop the dispatcher first.
-    dispatcher.stop();
-    node.reset();
-    participant.reset();
-    components.reset();
+    nodes.shut_down();
     supervisor.stop_all(1.0);  // children exit within ~0.3 s of RUN_SHUTDOWN
     if (supervisor.any_abnormal_exit()) clean_stale_shared_memory();
     remove_orphan_ports_at_exit();

@@ -31,9 +31,9 @@ const std::vector<RoleGrant>& role_grants() {
   // orchestrator/swap_client).
   static const std::vector<RoleGrant> grants = {
       {"orchestrator",
-       {"run_control", "step_grant", "run_summary", "swap_decision"},
+       {"run_control", "step_grant", "run_summary", "swap_decision", "lane_result"},
        {"truth_frames", "measurement_frames", "actuator_commands", "component_status",
-        "swap_request"}},
+        "swap_request", "lane_order"}},
       {"plant",
        {"truth_frames", "component_status"},
        {"run_control", "step_grant", "actuator_commands"}},
@@ -42,14 +42,14 @@ const std::vector<RoleGrant>& role_grants() {
        {"actuator_commands", "component_status"},
        {"run_control", "measurement_frames"}},
       {"swap", {"swap_request"}, {"swap_decision"}},
-      {"batch", {"lane_request"}, {"worker_offer", "lane_state"}},
+      {"batch", {"lane_request", "lane_order"}, {"worker_offer", "lane_state", "lane_result"}},
       {"worker", {"worker_offer", "lane_state"}, {"lane_request"}},
       // `indisim echo` (orchestrator/cli/echo_command.cpp) observes any topic and writes none.
       {"echo",
        {},
        {"run_control", "step_grant", "run_summary", "swap_decision", "truth_frames",
         "measurement_frames", "actuator_commands", "component_status", "swap_request",
-        "lane_request", "worker_offer", "lane_state"}},
+        "lane_request", "worker_offer", "lane_state", "lane_order", "lane_result"}},
   };
   return grants;
 }

@@ -12,7 +12,9 @@ target_link_libraries(indisim_batch_core PUBLIC indisim_common SQLite::SQLite3 y
 
 add_library(indisim_batch STATIC
   batch_driver.cpp
+  in_process_lane.cpp
   lane.cpp
+  run_resolution.cpp
   worker.cpp
   worker_pool.cpp
 )

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/dds/node_support.hpp"
 #include "common/output_file.hpp"
 #include "common/random.hpp"
 #include "orchestrator/batch/batch_spec.hpp"
@@ -21,13 +22,12 @@
 #include "orchestrator/batch/progress.hpp"
 #include "orchestrator/batch/report.hpp"
 #include "orchestrator/batch/result_store.hpp"
+#include "orchestrator/batch/run_resolution.hpp"
 #include "orchestrator/batch/shard.hpp"
 #include "orchestrator/batch/worker_pool.hpp"
 #include "orchestrator/build_info.hpp"
-#include "orchestrator/component_builders.hpp"
 #include "orchestrator/exit_codes.hpp"
 #include "orchestrator/process_supervisor.hpp"
-#include "scenario/composition.hpp"
 
 namespace indisim::batch {
 namespace fs = std::filesystem;
@@ -45,28 +45,6 @@ std::string join_lines(const std::vector<std::string>& lines) {
   return out;
 }
 
-// The scenario of one run exactly as `indisim run` resolves it (overrides, seed recorded in the
-// text).
-std::shared_ptr<scenario::Scenario> resolve_run(const BatchSpec& spec, const RunPoint& point) {
-  config::LoadContext context;
-  const YAML::Node root = scenario::resolve_scenario_file(spec.base, point.overrides, context);
-  auto s = std::make_shared<scenario::Scenario>(
-      orchestrator::load_scenario(root, context, static_cast<std::int64_t>(point.seed)));
-  scenario::record_seed(*s);
-  return s;
-}
-
-// ", where KEY = VALUE (the sweep's or the Monte Carlo draw)" for the varied key at or above
-// `key_path`, so that a drawn value a key's validator rejects names the draw; empty for a key the
-// batch does not vary.
-std::string varied_value_of(const RunPoint& point, const std::string& key_path) {
-  for (const auto& [key, value] : point.varied) {
-    if (key_path == key || key_path.rfind(key + ".", 0) == 0 || key_path.rfind(key + "[", 0) == 0)
-      return ", where " + key + " = " + value;
-  }
-  return "";
-}
-
 // What validating the shard's runs leaves: the scenario of its first run (metric units, and its
 // warnings are printed), the longest heartbeat timeout among them (the lanes' lease) and a hash
 // of each run's resolved text. No other scenario is kept (about 80 kB each, 800 MB for 10^4
@@ -78,17 +56,6 @@ struct Validated {
   std::vector<std::size_t> text_hashes;  // by run index (0 for those of other shards)
 };
 
-// Resolves `point` and names the run (and its varied value) in a configuration error.
-std::shared_ptr<scenario::Scenario> resolve_named(const BatchSpec& spec, const RunPoint& point) {
-  try {
-    return resolve_run(spec, point);
-  } catch (const config::ConfigError& error) {
-    throw config::ConfigError(error.key_path(), "run " + std::to_string(point.index) +
-                                                    varied_value_of(point, error.key_path()) +
-                                                    ": " + error.reason());
-  }
-}
-
 // Every run of the shard, validated before anything starts.
 Validated validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& points,
                         const ShardSelection& shard) {
@@ -98,28 +65,13 @@ Validated validate_runs(const BatchSpec& spec, const std::vector<RunPoint>& poin
     if (!shard.contains(point.index)) continue;
     auto s = resolve_named(spec, point);
     validated.heartbeat_s = std::max(validated.heartbeat_s, s->timeouts.heartbeat_s);
-    validated.text_hashes[point.index] = std::hash<std::string>{}(s->text);
+    validated.text_hashes[point.index] = scenario_text_hash(*s);
     if (point.index == shard.index) {
       for (const auto& warning : s->warnings) std::cerr << "indisim: warning: " << warning << "\n";
       validated.first = std::move(s);
     }
   }
   return validated;
-}
-
-// The scenario of run `point` as validated; throws config::ConfigError when the files it is
-// resolved from changed since, rather than running something else than was validated.
-std::shared_ptr<scenario::Scenario> resolve_validated(const BatchSpec& spec, const RunPoint& point,
-                                                      std::size_t text_hash) {
-  auto s = resolve_named(spec, point);
-  if (std::hash<std::string>{}(s->text) != text_hash) {
-    throw config::ConfigError(
-        "base", "run " + std::to_string(point.index) + ": its configuration (" +
-                    spec.base.string() +
-                    " or a file it includes) changed since the batch validated it: the batch stops "
-                    "(--resume continues it with the files as they are then)");
-  }
-  return s;
 }
 
 StoredRun stored_row(const BatchSpec& spec, const RunPoint& point,
@@ -207,7 +159,7 @@ std::vector<std::unique_ptr<Lane>> make_lanes(const BatchRequest& request, Worke
       request.lane_mode == "inprocess" ? LaneMode::inprocess : LaneMode::processes;
   std::vector<std::unique_ptr<LaneHost>> hosts;
   for (int i = 0; i < request.lanes; ++i) {
-    hosts.push_back(std::make_unique<LocalHost>(i, request.domain, logs, mode));
+    hosts.push_back(std::make_unique<LocalHost>(i, request.domain, logs, mode, request.batch_file));
   }
   for (const auto& worker : workers) {
     for (int slot = 0; slot < worker.lanes; ++slot)
@@ -218,7 +170,7 @@ std::vector<std::unique_ptr<Lane>> make_lanes(const BatchRequest& request, Worke
   std::vector<std::unique_ptr<Lane>> lanes;
   for (std::size_t i = 0; i < hosts.size(); ++i) {
     lanes.push_back(std::make_unique<Lane>(static_cast<int>(i),
-                                           LaneOptions{request.domain, request.runs_per_lane},
+                                           LaneOptions{request.domain, request.runs_per_lane, mode},
                                            std::move(hosts[i])));
   }
   return lanes;
@@ -251,10 +203,10 @@ class BatchRunner {
       active = 0;
       bool all_failing = true;
       for (auto& lane : lanes) {
-        for (auto& [index, result] : lane->poll()) {
-          if (!store(index, result)) return false;
+        for (const auto& run : lane->poll()) {
+          if (!store(run)) return false;
           ++done;
-          failed += result.status != RunStatus::completed;
+          failed += run.result.status != RunStatus::completed;
         }
         active += lane->active();
         all_failing = all_failing && (lane->retired() || lane->death_streak() >= kLaneDeathLimit);
@@ -296,7 +248,11 @@ class BatchRunner {
         trace = trace_dir(index) / "trace.csv";
       }
       pending.pop_front();
-      lane.submit(index, resolve_validated(spec_, points_[index], text_hashes_[index]), trace);
+      const RunPoint& point = points_[index];
+      const std::size_t text_hash = text_hashes_[index];
+      lane.submit(RunOrder{
+          index, point.seed, text_hash,
+          [this, &point, text_hash] { return resolve_validated(spec_, point, text_hash); }, trace});
     }
     return true;
   }
@@ -304,7 +260,9 @@ class BatchRunner {
   // Stores the run's row last, after its kept trace: a row stands for complete outputs, so a run
   // whose outputs could not be written has none and runs again with --resume. False (the batch
   // stops) when an output cannot be written: on a full disk every later run would fail as well.
-  bool store(std::uint64_t index, const orchestrator::RunResult& result) {
+  bool store(const EndedRun& run) {
+    const std::uint64_t index = run.index;
+    const orchestrator::RunResult& result = run.result;
     if (result.output_failed) {
       // Its trace could not be written: a row would say the run failed, and --resume would never
       // run it again.
@@ -316,7 +274,7 @@ class BatchRunner {
       if (request_.keep_traces == "failed" && result.status == RunStatus::completed) {
         fs::remove_all(trace_dir(index));
       } else if (request_.keep_traces != "none") {
-        write_file_atomically(trace_dir(index) / "summary.json", result.to_json());
+        write_file_atomically(trace_dir(index) / "summary.json", run.summary_json);
       }
       store_.insert(stored_row(spec_, points_[index], result, build_));
     } catch (const std::exception& error) {

@@ -4,21 +4,179 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <thread>
+
+#include "common/config.hpp"
+#include "common/dds/dispatcher.hpp"
+#include "common/dds/participant.hpp"
+#include "common/output_file.hpp"
+#include "idl/LaneOrderPubSubTypes.h"
+#include "orchestrator/batch/in_process_lane.hpp"
+#include "orchestrator/node/orchestrator_node.hpp"
 
 namespace indisim::batch {
 
+class LaneRuns {
+ public:
+  virtual ~LaneRuns() = default;
+  virtual void start(const dds::RunKey& key, const std::string& run_id, const RunOrder& order) = 0;
+  /// Ends a run as failed because a process serving it died (OrchestratorNode::abandon).
+  virtual void abandon(const dds::RunKey& key, const std::string& reason) = 0;
+  virtual std::vector<EndedRun> poll() = 0;
+  /// Tells the lane's nodes to exit.
+  virtual void shutdown() = 0;
+};
+
+namespace {
+
+// Process lanes: the orchestrator node in this process, its work run in the listeners.
+class LocalOrchestrator final : public LaneRuns {
+ public:
+  LocalOrchestrator(int domain, std::uint32_t session)
+      : session_(session),
+        participant_(dds::ParticipantOptions{domain, session, "orchestrator", false}),
+        node_(std::make_unique<orchestrator::OrchestratorNode>(participant_, dispatcher_)) {}
+  ~LocalOrchestrator() override {
+    node_.reset();
+    dispatcher_.stop();
+  }
+  void start(const dds::RunKey& key, const std::string& run_id, const RunOrder& order) override {
+    node_->start(orchestrator::RunSpec{key, order.scenario(), order.trace_file, 0, run_id});
+  }
+  void abandon(const dds::RunKey& key, const std::string& reason) override {
+    node_->abandon(key, reason);
+  }
+  std::vector<EndedRun> poll() override {
+    std::vector<EndedRun> ended;
+    for (auto& [key, result] : node_->poll()) {
+      std::string summary = result.to_json();
+      ended.push_back(EndedRun{key.run, std::move(result), std::move(summary)});
+    }
+    return ended;
+  }
+  void shutdown() override {
+    node_->shutdown(session_);
+    // Let the shutdown sample leave before the participant goes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+
+ private:
+  std::uint32_t session_;
+  dds::Dispatcher dispatcher_{dds::Dispatcher::Mode::inline_in_listener};
+  dds::Participant participant_;
+  std::unique_ptr<orchestrator::OrchestratorNode> node_;
+};
+
+// In-process lanes: the orchestrator is in the lane process; runs go to it as LaneOrders and come
+// back as LaneResults, in the lane's session.
+class LinkedOrchestrator final : public LaneRuns {
+ public:
+  LinkedOrchestrator(int domain, std::uint32_t session)
+      : session_(session),
+        participant_(dds::ParticipantOptions{domain, session, "batch", false}),
+        order_writer_(participant_, participant_.topic<LaneOrderPubSubType>(), "control") {
+    result_reader_ = std::make_unique<dds::Reader<LaneResult>>(
+        participant_, participant_.topic<LaneResultPubSubType>(), "control", dispatcher_,
+        [this](const LaneResult& result) {
+          std::lock_guard lock(mutex_);
+          results_.push_back(result);
+        });
+  }
+  ~LinkedOrchestrator() override {
+    dispatcher_.stop();
+    result_reader_.reset();
+  }
+  void start(const dds::RunKey& key, const std::string& run_id, const RunOrder& order) override {
+    LaneOrder sample;
+    sample.session(key.session);
+    sample.run(key.run);
+    sample.command(LANE_RUN);
+    sample.run_id(run_id);
+    sample.text_hash(order.text_hash);
+    sample.trace_file(order.trace_file.string());
+    order_writer_.write(sample);
+    active_.emplace(key.run, Active{sample, order.seed, order.trace_file});
+  }
+  void abandon(const dds::RunKey& key, const std::string& reason) override {
+    const auto found = active_.find(key.run);
+    if (found == active_.end()) return;
+    // What the batch knows of a run its lane process took with it: no row of it, and its trace
+    // was still under its temporary name there.
+    orchestrator::RunResult result;
+    result.status = orchestrator::RunStatus::failed;
+    result.reason = reason;
+    result.run_id = found->second.order.run_id();
+    result.seed = found->second.seed;
+    if (!found->second.trace_file.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary_path_of(found->second.trace_file), ignored);
+    }
+    std::string summary = result.to_json();
+    abandoned_.push_back(EndedRun{key.run, std::move(result), std::move(summary)});
+    active_.erase(found);
+  }
+  std::vector<EndedRun> poll() override {
+    std::vector<EndedRun> ended = std::exchange(abandoned_, {});
+    std::vector<LaneResult> results;
+    {
+      std::lock_guard lock(mutex_);
+      results.swap(results_);
+    }
+    for (const auto& result : results) {
+      const auto found = active_.find(result.run());
+      if (found == active_.end()) continue;  // abandoned meanwhile
+      if (!result.configuration_error().empty()) {
+        throw config::ConfigError(result.configuration_key(), result.configuration_error());
+      }
+      order_writer_.forget(found->second.order);
+      active_.erase(found);
+      ended.push_back(EndedRun{result.run(), row_result_of(result), result.summary_json()});
+    }
+    order_writer_.forget_acknowledged();
+    return ended;
+  }
+  void shutdown() override {
+    LaneOrder stop;
+    stop.session(session_);
+    stop.command(LANE_STOP);
+    order_writer_.write(stop);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+
+ private:
+  struct Active {
+    LaneOrder order;
+    std::uint64_t seed = 0;
+    std::filesystem::path trace_file;
+  };
+  std::uint32_t session_;
+  dds::Dispatcher dispatcher_{dds::Dispatcher::Mode::inline_in_listener};
+  dds::Participant participant_;
+  dds::Writer<LaneOrder> order_writer_;
+  std::unique_ptr<dds::Reader<LaneResult>> result_reader_;
+  std::mutex mutex_;
+  std::vector<LaneResult> results_;  // received, not yet polled
+  std::map<std::uint64_t, Active> active_;
+  std::vector<EndedRun> abandoned_;
+};
+
+}  // namespace
+
 void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uint32_t session,
                            int domain, const std::filesystem::path& log_dir,
-                           const std::string& log_prefix, LaneMode mode) {
+                           const std::string& log_prefix, LaneMode mode,
+                           const std::filesystem::path& batch_file) {
   const std::vector<std::string> components =
       mode == LaneMode::inprocess ? std::vector<std::string>{"lane"}
                                   : std::vector<std::string>{"plant", "sensors", "controller"};
   for (const auto& component : components) {
-    supervisor.spawn(component,
-                     {"node", component, "--session", std::to_string(session), "--domain",
-                      std::to_string(domain)},
-                     log_dir / (log_prefix + "-" + component + ".log"));
+    std::vector<std::string> arguments{"node",      component,
+                                       "--session", std::to_string(session),
+                                       "--domain",  std::to_string(domain)};
+    if (mode == LaneMode::inprocess) arguments.insert(arguments.end(), {"--batch", batch_file});
+    supervisor.spawn(component, arguments, log_dir / (log_prefix + "-" + component + ".log"));
   }
 }
 
@@ -31,7 +189,7 @@ void stop_lane_components(orchestrator::ProcessSupervisor& supervisor, double gr
 void LocalHost::start(std::uint32_t session) {
   supervisor_ = std::make_unique<orchestrator::ProcessSupervisor>();
   spawn_lane_components(*supervisor_, session, domain_, log_dir_,
-                        "lane" + std::to_string(lane_number_), mode_);
+                        "lane" + std::to_string(lane_number_), mode_, batch_file_);
 }
 
 std::optional<std::string> LocalHost::check() {
@@ -56,10 +214,10 @@ Lane::~Lane() {
 void Lane::launch() {
   session_ = dds::draw_session_id();
   host_->start(session_);
-  dispatcher_ = std::make_unique<dds::Dispatcher>(dds::Dispatcher::Mode::inline_in_listener);
-  participant_ = std::make_unique<dds::Participant>(
-      dds::ParticipantOptions{options_.domain, session_, "orchestrator", false});
-  node_ = std::make_unique<orchestrator::OrchestratorNode>(*participant_, *dispatcher_);
+  if (options_.mode == LaneMode::inprocess)
+    runs_ = std::make_unique<LinkedOrchestrator>(options_.domain, session_);
+  else
+    runs_ = std::make_unique<LocalOrchestrator>(options_.domain, session_);
   running_ = true;
   draining_ = false;
   spdlog::info("lane {} started{}, session {:08x}", number_, host_->where(), session_);
@@ -68,37 +226,28 @@ void Lane::launch() {
 void Lane::stop() {
   if (!running_) return;
   running_ = false;
-  if (node_ && !components_died_) {
-    node_->shutdown(session_);
-    // Let the shutdown sample leave before the participant goes.
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  if (runs_ && !components_died_) runs_->shutdown();
   components_died_ = false;
-  node_.reset();
-  participant_.reset();
+  runs_.reset();
   host_->stop();
-  if (dispatcher_) dispatcher_->stop();
-  dispatcher_.reset();
   active_.clear();
 }
 
 bool Lane::accepts() const {
-  return node_ && !draining_ && active_.size() < static_cast<std::size_t>(options_.runs_per_lane);
+  return runs_ && !draining_ && active_.size() < static_cast<std::size_t>(options_.runs_per_lane);
 }
 
-void Lane::submit(std::uint64_t index, std::shared_ptr<const scenario::Scenario> scenario,
-                  const std::filesystem::path& trace_file) {
+void Lane::submit(const RunOrder& order) {
   char run_id[32];
   std::snprintf(run_id, sizeof run_id, "%08x-%llu", session_,
-                static_cast<unsigned long long>(index));
-  const dds::RunKey key{session_, static_cast<std::uint32_t>(index)};
-  node_->start(orchestrator::RunSpec{key, std::move(scenario), trace_file, 0, run_id});
-  active_.insert(index);
+                static_cast<unsigned long long>(order.index));
+  runs_->start(dds::RunKey{session_, static_cast<std::uint32_t>(order.index)}, run_id, order);
+  active_.insert(order.index);
 }
 
-std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
-  std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> ended;
-  if (!node_) {
+std::vector<EndedRun> Lane::poll() {
+  std::vector<EndedRun> ended;
+  if (!runs_) {
     if (!retired_ && !running_) restart_when_answering();
     return ended;
   }
@@ -107,22 +256,22 @@ std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> Lane::poll() {
     spdlog::warn("lane {}{}: {}", number_, host_->where(), *death);
     components_died_ = true;
     for (const auto index : active_) {
-      node_->abandon(dds::RunKey{session_, static_cast<std::uint32_t>(index)},
+      runs_->abandon(dds::RunKey{session_, static_cast<std::uint32_t>(index)},
                      *death + " (lane " + std::to_string(number_) + host_->where() + ")");
     }
   }
-  for (auto& [key, result] : node_->poll()) {
-    active_.erase(key.run);
-    if (result.status != orchestrator::RunStatus::completed) {
+  for (auto& run : runs_->poll()) {
+    active_.erase(run.index);
+    if (run.result.status != orchestrator::RunStatus::completed) {
       draining_ = true;
       // A remote lane's failure says where, as a death does (a lost contact names only the
       // components); a run the death ended says it already.
       const std::string at = " (lane " + std::to_string(number_) + host_->where() + ")";
-      if (!host_->where().empty() && !result.reason.ends_with(at)) result.reason += at;
+      if (!host_->where().empty() && !run.result.reason.ends_with(at)) run.result.reason += at;
     } else if (!death) {
       death_streak_ = 0;
     }
-    ended.emplace_back(key.run, std::move(result));
+    ended.push_back(std::move(run));
   }
   if (death) {
     ++death_streak_;

@@ -1,12 +1,12 @@
 // A batch lane: one set of plant, sensors and controller processes (`indisim node ...`) reused
 // from run to run, with the orchestrator node that drives up to `runs_per_lane` runs on it at once
 // (keyed by run index, so the processes step several runs per message). The processes are children
-// of the batch (LocalHost) or of a worker on another host (RemoteHost, worker_pool.hpp); the
-// orchestrator node is always in the batch process. In-process lanes (LaneMode::inprocess, local
-// only) hold the same three nodes in one child process instead (`indisim node lane`), so each
-// hop is a call within that process rather than a wake-up of another; the orchestrator stays in
-// the batch process, so trace rows, results, faults and the result store take one code path in
-// both modes.
+// of the batch (LocalHost) or of a worker on another host (RemoteHost, worker_pool.hpp); their
+// orchestrator node is in the batch process. In-process lanes (LaneMode::inprocess, local only)
+// hold the three nodes and the orchestrator node in one child process instead (`indisim node
+// lane`, in_process_lane.hpp), so that a run steps by calls within that process alone; the batch
+// hands it runs and takes their results back over DDS, and stores them as it stores a process
+// lane's.
 //
 // Isolation: each incarnation of a lane draws its own session id, so lanes never see each other's
 // traffic and a restarted lane never sees samples of its previous processes.
@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -28,25 +29,25 @@
 #include <utility>
 #include <vector>
 
-#include "common/dds/dispatcher.hpp"
-#include "common/dds/participant.hpp"
-#include "orchestrator/node/orchestrator_node.hpp"
 #include "orchestrator/process_supervisor.hpp"
+#include "orchestrator/run_result.hpp"
+#include "scenario/scenario.hpp"
 
 namespace indisim::batch {
 
 /// How a lane's components are laid out in processes.
 enum class LaneMode {
   processes,  // plant, sensors and controller: a process each (`indisim node plant` ...)
-  inprocess,  // the three in one process (`indisim node lane`)
+  inprocess,  // the three and the orchestrator in one process (`indisim node lane`)
 };
 
 /// Starts a lane's plant, sensors and controller as children of `supervisor`, serving `session`
 /// on `domain`, logging to `log_dir`/`<log_prefix>-<component>.log` (`<log_prefix>-lane.log` for
-/// an in-process lane).
+/// an in-process lane, which resolves its runs from `batch_file`).
 void spawn_lane_components(orchestrator::ProcessSupervisor& supervisor, std::uint32_t session,
                            int domain, const std::filesystem::path& log_dir,
-                           const std::string& log_prefix, LaneMode mode);
+                           const std::string& log_prefix, LaneMode mode,
+                           const std::filesystem::path& batch_file = {});
 
 /// Ends the lane components of `supervisor` (SIGTERM, SIGKILL after `grace_s`) and removes what
 /// they left in /dev/shm: every stale Fast DDS file if one of them died, and the ports no process
@@ -77,8 +78,13 @@ class LaneHost {
 /// The components as children of this process.
 class LocalHost final : public LaneHost {
  public:
-  LocalHost(int lane_number, int domain, std::filesystem::path log_dir, LaneMode mode)
-      : lane_number_(lane_number), domain_(domain), log_dir_(std::move(log_dir)), mode_(mode) {}
+  LocalHost(int lane_number, int domain, std::filesystem::path log_dir, LaneMode mode,
+            std::filesystem::path batch_file)
+      : lane_number_(lane_number),
+        domain_(domain),
+        log_dir_(std::move(log_dir)),
+        mode_(mode),
+        batch_file_(std::move(batch_file)) {}
   void start(std::uint32_t session) override;
   std::optional<std::string> check() override;
   void stop() override;
@@ -91,13 +97,36 @@ class LocalHost final : public LaneHost {
   int domain_;
   std::filesystem::path log_dir_;
   LaneMode mode_;
+  std::filesystem::path batch_file_;
   std::unique_ptr<orchestrator::ProcessSupervisor> supervisor_;
 };
 
 struct LaneOptions {
   int domain = 0;
   int runs_per_lane = 1;
+  LaneMode mode = LaneMode::processes;
 };
+
+/// One run handed to a lane.
+struct RunOrder {
+  std::uint64_t index = 0;
+  std::uint64_t seed = 0;
+  std::size_t text_hash = 0;  // of its resolved scenario text, as the batch validated it
+  /// Its scenario as validated (resolve_validated), for an orchestrator in this process.
+  std::function<std::shared_ptr<const scenario::Scenario>()> scenario;
+  std::filesystem::path trace_file;  // empty: no trace
+};
+
+/// How a run of a lane ended: what its row stores, and its summary.json.
+struct EndedRun {
+  std::uint64_t index = 0;
+  orchestrator::RunResult result;
+  std::string summary_json;
+};
+
+/// Who drives a lane's runs: its orchestrator node in this process (process lanes), or the one
+/// of an in-process lane's process through the lane's order and result topics (lane.cpp).
+class LaneRuns;
 
 class Lane {
  public:
@@ -108,11 +137,11 @@ class Lane {
 
   /// True when the lane can take one more run now.
   bool accepts() const;
-  /// Starts run `index` (its scenario validated); `trace_file` empty: no trace.
-  void submit(std::uint64_t index, std::shared_ptr<const scenario::Scenario> scenario,
-              const std::filesystem::path& trace_file);
-  /// Detects dead components, restarts the lane when due; returns the runs that ended, by index.
-  std::vector<std::pair<std::uint64_t, orchestrator::RunResult>> poll();
+  /// Starts the run.
+  void submit(const RunOrder& order);
+  /// Detects dead components, restarts the lane when due; returns the runs that ended. Throws
+  /// config::ConfigError when an in-process lane found a run's files changed since validation.
+  std::vector<EndedRun> poll();
   std::size_t active() const { return active_.size(); }
   int death_streak() const { return death_streak_; }
   /// True when the lane's worker is gone: it takes no more runs.
@@ -130,9 +159,7 @@ class Lane {
   LaneOptions options_;
   std::unique_ptr<LaneHost> host_;
   std::uint32_t session_ = 0;
-  std::unique_ptr<dds::Dispatcher> dispatcher_;
-  std::unique_ptr<dds::Participant> participant_;
-  std::unique_ptr<orchestrator::OrchestratorNode> node_;
+  std::unique_ptr<LaneRuns> runs_;
   std::set<std::uint64_t> active_;
   bool running_ = false;
   bool draining_ = false;

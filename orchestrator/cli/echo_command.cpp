@@ -40,7 +40,9 @@ const std::map<std::string, TopicInfo>& topics() {
   static const std::map<std::string, TopicInfo> table = {
       {"actuator_commands", {"ActuatorCommands", "observe"}},
       {"component_status", {"ComponentStatus", "status"}},
+      {"lane_order", {"LaneOrder", "control"}},
       {"lane_request", {"LaneRequest", "status", true}},
+      {"lane_result", {"LaneResult", "control"}},
       {"lane_state", {"LaneState", "status", true}},
       {"measurement_frames", {"MeasurementFrames", "observe"}},
       {"run_control", {"RunControl", "control"}},

@@ -1,7 +1,7 @@
 // `indisim node plant|sensors|controller ...`: one component alone (multi-host deployments, the
 // children of `indisim run --mode processes`, hot-plugged controllers); `indisim node lane`: the
-// three of an in-process batch lane in one process; `indisim node worker`: a host offering batch
-// lanes.
+// three and their orchestrator, an in-process batch lane, in one process; `indisim node worker`: a
+// host offering batch lanes.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +14,7 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/security.hpp"
 #include "controller/node/controller_node.hpp"
+#include "orchestrator/batch/in_process_lane.hpp"
 #include "orchestrator/batch/worker.hpp"
 #include "orchestrator/cli/commands.hpp"
 #include "orchestrator/node_driver.hpp"
@@ -160,13 +161,18 @@ void register_node_command(CLI::App& app, int& exit_code) {
 
   CLI::App* lane = node->add_subcommand(
       "lane",
-      "plant, sensors and controller in one process, for an orchestrator elsewhere (the in-process "
-      "lanes of indisim batch --lane-mode inprocess)");
-  lane->footer("Example: indisim node lane --session 1068090065 --domain 0");
-  add_common(lane, {"plant", "sensors", "controller"});
-  lane->callback([options, &exit_code] {
+      "plant, sensors, controller and orchestrator in one process, running the runs a batch "
+      "orders (the in-process lanes of indisim batch --lane-mode inprocess)");
+  lane->footer("Example: indisim node lane --session 1068090065 --domain 0 --batch sweep.yaml");
+  add_common(lane, {"plant", "sensors", "controller", "orchestrator"});
+  auto lane_batch_file = std::make_shared<std::string>();
+  lane->add_option("--batch", *lane_batch_file, "the batch file the ordered runs are part of")
+      ->required()
+      ->check(CLI::ExistingFile);
+  lane->callback([options, lane_batch_file, &exit_code] {
     install_interrupt_handlers();
-    exit_code = orchestrator::serve_lane(*options, interrupt_signal);
+    exit_code = batch::serve_in_process_lane({options->domain, options->session, *lane_batch_file},
+                                             interrupt_signal);
   });
 
   auto worker_options = std::make_shared<batch::WorkerOptions>();

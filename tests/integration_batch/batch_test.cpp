@@ -10,6 +10,7 @@
 #include <random>
 
 #include "batch_helpers.hpp"
+#include "common/output_file.hpp"
 #include "orchestrator/batch/batch_spec.hpp"
 #include "orchestrator/batch/report.hpp"
 #include "tests/integration/png_image.hpp"
@@ -169,16 +170,18 @@ TEST(Batch, FullDiskStopsTheBatchAndResumeCompletesItOnceSpaceIsBack) {
   EXPECT_EQ(stable_rows(out / "results.csv"), expected);
 }
 
-// Runs a batch of 5 x `samples` runs of 2000 steps on one lane with `runs_per_lane` and
-// `lane_mode`, SIGKILLs the lane's `victim` child (`plant` of a processes lane, the whole `lane` of
-// an in-process one) while a run is in flight once `rows_before` rows are stored, and returns the
-// rows of the finished batch (exit 0), checking that each failed run names the victim's death and
-// kept its trace.
+// Runs a batch of 5 x `samples` runs of `duration_s` (2000 steps for 20 s) on one lane with
+// `runs_per_lane` and `lane_mode`, SIGKILLs the lane's `victim` child (`plant` of a processes lane,
+// the whole `lane` of an in-process one) while a run is in flight once `rows_before` rows are
+// stored, and returns the rows of the finished batch (exit 0), checking that each failed run names
+// the victim's death and the lane, and, in a processes lane, kept its trace (an in-process lane's
+// orchestrator, which writes the trace under a temporary name until the run ends, died with it: the
+// batch removes that file).
 std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
                                               const std::string& runs_per_lane,
                                               std::size_t rows_before, const std::string& lane_mode,
-                                              const std::string& victim) {
-  const auto file = write_batch(dir.path(), samples, 20.0);
+                                              const std::string& victim, double duration_s = 20.0) {
+  const auto file = write_batch(dir.path(), samples, duration_s);
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
   IndisimProcess batch({"batch", file.string(), "--out", out.string(), "--lanes", "1",
@@ -206,8 +209,14 @@ std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
     if (row.at("status") == "completed") continue;
     EXPECT_NE(row.at("reason").find(victim + " process died"), std::string::npos)
         << row.at("reason");
-    EXPECT_TRUE(fs::exists(out / "traces" / run_id / "trace.csv"))
-        << "the failed run's trace is kept";
+    EXPECT_NE(row.at("reason").find("(lane 0)"), std::string::npos) << row.at("reason");
+    const fs::path trace = out / "traces" / run_id / "trace.csv";
+    if (lane_mode == "processes") {
+      EXPECT_TRUE(fs::exists(trace)) << "the failed run's trace is kept";
+    } else {
+      EXPECT_FALSE(fs::exists(temporary_path_of(trace))) << "no partial trace is left";
+    }
+    EXPECT_TRUE(fs::exists(out / "traces" / run_id / "summary.json"));
   }
   return rows;
 }
@@ -239,10 +248,12 @@ TEST(Batch, KilledComponentAtFourRunsPerLaneFailsOnlyTheRunsInFlight) {
 }
 
 // Killing an in-process lane's one process mid-run fails the run in flight with the lane
-// process's death as reason; the lane is restarted and every other run completes.
+// process's death as reason; the lane is restarted and every other run completes. Runs of 20000
+// steps (about 0.2 s in process) make the moments between two runs, when no run is in flight, a
+// small part of the lane's time.
 TEST(Batch, KilledInProcessLaneFailsItsRunAndTheRestComplete) {
   TempDir dir;
-  const auto rows = rows_after_killing(dir, 1, "1", 2, "inprocess", "lane");  // 5 runs
+  const auto rows = rows_after_killing(dir, 1, "1", 2, "inprocess", "lane", 200.0);  // 5 runs
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(failed_rows(rows), 1);
 }
@@ -315,6 +326,41 @@ TEST(Batch, InProcessLanesGiveTheRowsOfProcessLanes) {
   }
   EXPECT_EQ(rows["processes"].size(), 40u);
   EXPECT_EQ(rows["inprocess"], rows["processes"]);
+}
+
+// SIGKILL of an in-process batch after its first rows, then --resume with in-process lanes, ends
+// with every run stored exactly once and the rows of an uninterrupted in-process batch; the lane
+// processes die with their batch.
+TEST(Batch, ResumeCompletesAKilledInProcessBatch) {
+  TempDir dir;
+  // 10 runs of 4000 steps, one at a time per lane: rows come one by one, so the kill finds most
+  // runs without a row.
+  const auto file = write_batch(dir.path(), 2, 40.0);
+  const std::vector<std::string> lanes{"--lanes", "2", "--lane-mode", "inprocess"};
+  const auto reference = run_batch(file, dir / "reference", lanes, dir / "logr", 120);
+  ASSERT_EQ(reference.exit_code, 0) << reference.standard_error;
+  const auto expected = stable_rows(dir / "reference" / "results.csv");
+  ASSERT_EQ(expected.size(), 10u);
+
+  const fs::path out = dir / "killed";
+  fs::create_directories(dir / "logk");
+  std::vector<std::string> arguments{"batch", file.string(), "--out", out.string(), "--no-plots"};
+  arguments.insert(arguments.end(), lanes.begin(), lanes.end());
+  IndisimProcess batch(arguments, dir / "logk");
+  ASSERT_TRUE(wait_until([&] { return stored_rows(out) >= 2 || !batch.running(); }, 120));
+  const auto children = children_of(batch.pid());
+  kill(batch.pid(), SIGKILL);
+  EXPECT_EQ(batch.wait(10), 128 + SIGKILL);
+  EXPECT_TRUE(wait_until([&] { return std::none_of(children.begin(), children.end(), alive); }, 10))
+      << "a lane process outlived its killed batch";
+  EXPECT_LT(stored_rows(out), 10u) << "the batch ended before it was killed";
+
+  auto resume = lanes;
+  resume.push_back("--resume");
+  const auto resumed = run_batch(file, out, resume, dir / "logf", 120);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.standard_error;
+  EXPECT_EQ(batch::ResultStore(out).indices().size(), 10u);
+  EXPECT_EQ(stable_rows(out / "results.csv"), expected);
 }
 
 // In-process lanes run on this host only: with --workers the batch exits 2 before it waits for
