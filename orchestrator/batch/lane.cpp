@@ -25,6 +25,9 @@ class LaneRuns {
   /// Ends a run as failed because a process serving it died (OrchestratorNode::abandon).
   virtual void abandon(const dds::RunKey& key, const std::string& reason) = 0;
   virtual std::vector<EndedRun> poll() = 0;
+  /// Why the lane's runs can no longer end although its processes live, once; nullopt while they
+  /// can.
+  virtual std::optional<std::string> lost() { return std::nullopt; }
   /// Tells the lane's nodes to exit.
   virtual void shutdown() = 0;
 };
@@ -137,6 +140,16 @@ class LinkedOrchestrator final : public LaneRuns {
     order_writer_.forget_acknowledged();
     return ended;
   }
+  // The lane process's orchestrator watches its own nodes, but nothing of the lane watches that
+  // process's threads: once its participant falls silent for a lease (a stopped process), Fast DDS
+  // drops the match, and the runs it holds can never answer.
+  std::optional<std::string> lost() override {
+    const int matched = result_reader_->matched_writers();
+    if (matched > 0) was_matched_ = true;
+    if (!was_matched_ || matched > 0 || lost_reported_) return std::nullopt;
+    lost_reported_ = true;
+    return std::string("lane process stopped answering (silent for a DDS lease)");
+  }
   void shutdown() override {
     LaneOrder stop;
     stop.session(session_);
@@ -160,6 +173,8 @@ class LinkedOrchestrator final : public LaneRuns {
   std::vector<LaneResult> results_;  // received, not yet polled
   std::map<std::uint64_t, Active> active_;
   std::vector<EndedRun> abandoned_;
+  bool was_matched_ = false;
+  bool lost_reported_ = false;
 };
 
 }  // namespace
@@ -251,7 +266,8 @@ std::vector<EndedRun> Lane::poll() {
     if (!retired_ && !running_) restart_when_answering();
     return ended;
   }
-  const auto death = host_->check();
+  auto death = host_->check();
+  if (!death) death = runs_->lost();
   if (death) {
     spdlog::warn("lane {}{}: {}", number_, host_->where(), *death);
     components_died_ = true;

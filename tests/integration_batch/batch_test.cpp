@@ -171,16 +171,20 @@ TEST(Batch, FullDiskStopsTheBatchAndResumeCompletesItOnceSpaceIsBack) {
 }
 
 // Runs a batch of 5 x `samples` runs of `duration_s` (2000 steps for 20 s) on one lane with
-// `runs_per_lane` and `lane_mode`, SIGKILLs the lane's `victim` child (`plant` of a processes lane,
-// the whole `lane` of an in-process one) while a run is in flight once `rows_before` rows are
-// stored, and returns the rows of the finished batch (exit 0), checking that each failed run names
-// the victim's death and the lane, and, in a processes lane, kept its trace (an in-process lane's
-// orchestrator, which writes the trace under a temporary name until the run ends, died with it: the
-// batch removes that file).
+// `runs_per_lane` and `lane_mode`, sends `signal` (SIGKILL unless said) to the lane's `victim`
+// child
+// (`plant` of a processes lane, the whole `lane` of an in-process one) while a run is in flight
+// once `rows_before` rows are stored, and returns the rows of the finished batch (exit 0), checking
+// that each failed run's reason holds `reason` (default: the victim's death) and names the lane,
+// and, in a processes lane, that it kept its trace (an in-process lane's orchestrator, which writes
+// the trace under a temporary name until the run ends, went with its process: the batch removes
+// that file).
 std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
                                               const std::string& runs_per_lane,
                                               std::size_t rows_before, const std::string& lane_mode,
-                                              const std::string& victim, double duration_s = 20.0) {
+                                              const std::string& victim, double duration_s = 20.0,
+                                              int signal = SIGKILL, std::string reason = "") {
+  if (reason.empty()) reason = victim + " process died";
   const auto file = write_batch(dir.path(), samples, duration_s);
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
@@ -202,13 +206,12 @@ std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
   const pid_t child = child_matching(batch.pid(), "node " + victim);
   EXPECT_GT(child, 0);
   if (child <= 0) return {};
-  kill(child, SIGKILL);
+  kill(child, signal);
   EXPECT_EQ(batch.wait(300), 0) << batch.standard_error();
   const auto rows = stable_rows(out / "results.csv");
   for (const auto& [run_id, row] : rows) {
     if (row.at("status") == "completed") continue;
-    EXPECT_NE(row.at("reason").find(victim + " process died"), std::string::npos)
-        << row.at("reason");
+    EXPECT_NE(row.at("reason").find(reason), std::string::npos) << row.at("reason");
     EXPECT_NE(row.at("reason").find("(lane 0)"), std::string::npos) << row.at("reason");
     const fs::path trace = out / "traces" / run_id / "trace.csv";
     if (lane_mode == "processes") {
@@ -254,6 +257,17 @@ TEST(Batch, KilledComponentAtFourRunsPerLaneFailsOnlyTheRunsInFlight) {
 TEST(Batch, KilledInProcessLaneFailsItsRunAndTheRestComplete) {
   TempDir dir;
   const auto rows = rows_after_killing(dir, 1, "1", 2, "inprocess", "lane", 200.0);  // 5 runs
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(failed_rows(rows), 1);
+}
+
+// A stopped in-process lane process (SIGSTOP: alive, but its threads no longer run) fails the run
+// in flight once its participant has been silent for a DDS lease, naming the lane; the batch kills
+// and restarts the lane, and every other run completes.
+TEST(Batch, StoppedInProcessLaneFailsItsRunAndTheRestComplete) {
+  TempDir dir;
+  const auto rows = rows_after_killing(dir, 1, "1", 2, "inprocess", "lane", 200.0, SIGSTOP,
+                                       "lane process stopped answering");  // 5 runs
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(failed_rows(rows), 1);
 }
