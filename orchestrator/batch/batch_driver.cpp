@@ -176,8 +176,8 @@ std::vector<std::unique_ptr<Lane>> make_lanes(const BatchRequest& request, Worke
   return lanes;
 }
 
-// Runs the pending runs over the lanes, storing each result as it comes; returns false when the
-// batch stopped early because every lane keeps losing its components.
+// Runs the pending runs over the lanes, storing the results of each pass over them together;
+// returns false when the batch stopped early because every lane keeps losing its components.
 class BatchRunner {
  public:
   BatchRunner(const BatchRequest& request, const BatchSpec& spec,
@@ -202,15 +202,17 @@ class BatchRunner {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       active = 0;
       bool all_failing = true;
+      std::vector<EndedRun> ended;
       for (auto& lane : lanes) {
-        for (const auto& run : lane->poll()) {
-          if (!store(run)) return false;
-          ++done;
-          failed += run.result.status != RunStatus::completed;
-        }
+        for (auto& run : lane->poll()) ended.push_back(std::move(run));
         active += lane->active();
         all_failing = all_failing && (lane->retired() || lane->death_streak() >= kLaneDeathLimit);
       }
+      const std::size_t stored = store(ended);
+      done += stored;
+      for (std::size_t i = 0; i < stored; ++i)
+        failed += ended[i].result.status != RunStatus::completed;
+      if (stored < ended.size()) return false;
       progress.update(done, failed);
       if (all_failing) {
         std::cerr << "\nindisim: every lane lost a component " << kLaneDeathLimit
@@ -257,15 +259,41 @@ class BatchRunner {
     return true;
   }
 
-  // Stores the run's row last, after its kept trace: a row stands for complete outputs, so a run
-  // whose outputs could not be written has none and runs again with --resume. False (the batch
-  // stops) when an output cannot be written: on a full disk every later run would fail as well.
-  bool store(const EndedRun& run) {
+  // Stores the runs' rows last, after their kept files: a row stands for complete outputs, so a
+  // run whose outputs could not be written has none and runs again with --resume. The rows of the
+  // runs that ended together are one transaction: one sync of the store for them all (about 3 ms
+  // on these VMs, so a commit per row would bound a batch near 300 runs per second). Returns how
+  // many of `runs`, from the first, have their row; fewer than all (the batch stops) when an
+  // output cannot be written: on a full disk every later run would fail as well.
+  std::size_t store(const std::vector<EndedRun>& runs) {
+    std::vector<StoredRun> rows;
+    for (const auto& run : runs) {
+      if (!keep_files(run)) break;
+      rows.push_back(stored_row(spec_, points_[run.index], run.result, build_));
+    }
+    if (rows.empty()) return 0;
+    try {
+      store_.insert_all(rows);
+    } catch (const std::exception& error) {
+      std::string indices;
+      for (const auto& row : rows)
+        indices += (indices.empty() ? "" : ", ") + std::to_string(row.run_id);
+      output_failure_ = "run " + indices + " could not be stored: " + error.what();
+      spdlog::error("{}", output_failure_);
+      return 0;
+    }
+    for (const auto& row : rows)
+      spdlog::info("run {} {} {}", row.run_id, orchestrator::to_string(row.status), row.reason);
+    return rows.size();
+  }
+
+  // Writes the run's summary.json or removes its trace, as --keep-traces says; false (the batch
+  // stops) when that fails, or when the run's trace could not be written: a row would say the run
+  // failed, and --resume would never run it again.
+  bool keep_files(const EndedRun& run) {
     const std::uint64_t index = run.index;
     const orchestrator::RunResult& result = run.result;
     if (result.output_failed) {
-      // Its trace could not be written: a row would say the run failed, and --resume would never
-      // run it again.
       output_failure_ = "run " + std::to_string(index) + ": " + result.reason;
       spdlog::error("{}", output_failure_);
       return false;
@@ -276,13 +304,11 @@ class BatchRunner {
       } else if (request_.keep_traces != "none") {
         write_file_atomically(trace_dir(index) / "summary.json", run.summary_json);
       }
-      store_.insert(stored_row(spec_, points_[index], result, build_));
     } catch (const std::exception& error) {
       output_failure_ = "run " + std::to_string(index) + " could not be stored: " + error.what();
       spdlog::error("{}", output_failure_);
       return false;
     }
-    spdlog::info("run {} {} {}", index, orchestrator::to_string(result.status), result.reason);
     return true;
   }
 
