@@ -23,12 +23,12 @@ dds::NodeOptions with_sleep(dds::NodeOptions options, const std::map<std::string
 }  // namespace
 
 InProcessComponents::InProcessComponents(dds::Dispatcher& dispatcher,
-                                         const dds::NodeOptions& options, bool local_only,
+                                         const dds::NodeOptions& options,
                                          const std::map<std::string, int>& test_slow,
                                          const std::vector<std::string>& standby_names)
-    : plant_participant_({options.domain, options.session, "plant", local_only}),
-      sensors_participant_({options.domain, options.session, "sensors", local_only}),
-      controller_participant_({options.domain, options.session, "controller", local_only}) {
+    : plant_participant_({options.domain, options.session, "plant", true}),
+      sensors_participant_({options.domain, options.session, "sensors", true}),
+      controller_participant_({options.domain, options.session, "controller", true}) {
   nodes_.push_back(
       plant::make_plant_node(plant_participant_, dispatcher,
                              with_sleep(options, test_slow, std::string(kPlantComponent))));
@@ -66,7 +66,7 @@ SessionNodes::SessionNodes(const Options& options)
     dds::NodeOptions node_options;
     node_options.domain = options.domain;
     node_options.session = options.session;
-    components_ = std::make_unique<InProcessComponents>(dispatcher_, node_options, true,
+    components_ = std::make_unique<InProcessComponents>(dispatcher_, node_options,
                                                         options.test_slow, options.standby_names);
   }
   participant_ = std::make_unique<dds::Participant>(

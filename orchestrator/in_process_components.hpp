@@ -19,11 +19,11 @@ namespace indisim::orchestrator {
 class InProcessComponents {
  public:
   /// The plant, sensors and main controller nodes, and one controller node per name of
-  /// `standby_names`, serving `options.session`. `local_only`: every peer, the orchestrator too,
-  /// is in this process (the "step_local" profile and local delivery, which need a dispatcher on
-  /// a dedicated thread); false when the orchestrator is in another process. `test_slow`: test
-  /// only, component -> microseconds of sleep before each output.
-  InProcessComponents(dds::Dispatcher& dispatcher, const dds::NodeOptions& options, bool local_only,
+  /// `standby_names`, serving `options.session`, their participants local_only: every peer, the
+  /// orchestrator too, is in this process (the "step_local" profile and local delivery, which
+  /// need `dispatcher` on a dedicated thread). `test_slow`: test only, component -> microseconds
+  /// of sleep before each output.
+  InProcessComponents(dds::Dispatcher& dispatcher, const dds::NodeOptions& options,
                       const std::map<std::string, int>& test_slow,
                       const std::vector<std::string>& standby_names);
   ~InProcessComponents();
