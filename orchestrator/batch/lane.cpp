@@ -142,13 +142,22 @@ class LinkedOrchestrator final : public LaneRuns {
   }
   // The lane process's orchestrator watches its own nodes, but nothing of the lane watches that
   // process's threads: once its participant falls silent for a lease (a stopped process), Fast DDS
-  // drops the match, and the runs it holds can never answer.
+  // drops the match, and the runs it holds can never answer; nor can they when the two never
+  // matched (the lane's ready timeout runs in the lane, from the order's arrival).
   std::optional<std::string> lost() override {
     const int matched = result_reader_->matched_writers();
     if (matched > 0) was_matched_ = true;
-    if (!was_matched_ || matched > 0 || lost_reported_) return std::nullopt;
-    lost_reported_ = true;
-    return std::string("lane process stopped answering (silent for a DDS lease)");
+    if (matched > 0 || lost_reported_) return std::nullopt;
+    if (was_matched_) {
+      lost_reported_ = true;
+      return std::string("lane process stopped answering (silent for a DDS lease)");
+    }
+    if (std::chrono::steady_clock::now() - started_ > kContactTimeout) {
+      lost_reported_ = true;
+      return std::string("lane process never answered (within ") +
+             std::to_string(kContactTimeout.count()) + " s)";
+    }
+    return std::nullopt;
   }
   void shutdown() override {
     LaneOrder stop;
@@ -173,6 +182,10 @@ class LinkedOrchestrator final : public LaneRuns {
   std::vector<LaneResult> results_;  // received, not yet polled
   std::map<std::uint64_t, Active> active_;
   std::vector<EndedRun> abandoned_;
+  // How long a lane process may take to match the batch from its start: discovery within one
+  // host takes well under a second, seconds on a loaded machine.
+  static constexpr std::chrono::seconds kContactTimeout{15};
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   bool was_matched_ = false;
   bool lost_reported_ = false;
 };
