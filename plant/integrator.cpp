@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <utility>
@@ -54,6 +56,13 @@ int linear_combination(int count, sunrealtype* c, N_Vector* x, N_Vector z) {
     for (sunindextype j = 0; j < n; ++j) out[j] = out[j] + coefficient * term[j];
   }
   return 0;
+}
+
+// CVodeGetReturnFlagName returns the name in a buffer it mallocs for the caller to free (a leak
+// per failed step otherwise, which LeakSanitizer reports).
+std::string take_flag_name(char* name) {
+  const std::unique_ptr<char, decltype(&std::free)> owned(name, &std::free);
+  return owned ? std::string(owned.get()) : std::string("unnamed flag");
 }
 
 }  // namespace
@@ -162,7 +171,9 @@ class CvodeSolver final : public SundialsSolver {
     check(CVodeSetStopTime(cvode_, ns_to_seconds(t_stop)), "CVodeSetStopTime");
     return CVode(cvode_, ns_to_seconds(t_out), y_, &t_reached_s, CV_NORMAL);
   }
-  std::string flag_name(int flag) const override { return CVodeGetReturnFlagName(flag); }
+  std::string flag_name(int flag) const override {
+    return take_flag_name(CVodeGetReturnFlagName(flag));
+  }
 
  private:
   IntegratorParams params_;
