@@ -240,6 +240,7 @@ Participant::Participant(const ParticipantOptions& options, const std::string& p
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports = {lossy};
   }
+  if (security) serialize_discovery_traffic(qos, options.domain);
   if (const auto lease = lease_from_environment()) {
     qos.wire_protocol().builtin.discovery_config.leaseDuration =
         eprosima::fastrtps::Duration_t(*lease);

@@ -8,7 +8,11 @@
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
 
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -225,6 +229,83 @@ void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const Sec
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(
       std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+}
+
+namespace {
+
+using eprosima::fastdds::rtps::ChainingTransport;
+using eprosima::fastdds::rtps::ChainingTransportDescriptor;
+using eprosima::fastdds::rtps::TransportDescriptorInterface;
+using eprosima::fastdds::rtps::TransportInterface;
+using eprosima::fastdds::rtps::TransportReceiverInterface;
+
+// Fast DDS 2.9.1 (the Debian 12 package) matches the handshake endpoints of a newly discovered
+// participant, and after authentication its key exchange endpoints, through one temporary proxy
+// per kind that every thread of the participant shares (SecurityManager::match_builtin_endpoints
+// and match_builtin_key_exchange_endpoints; 2.9.2 gives each call its own, eProsima/Fast-DDS#3373).
+// A participant discovers others on two receive threads, the multicast one (announcements) and the
+// unicast one (announcements sent to it directly, handshake messages). When both match a
+// different participant at once, both can match the GUID the later one wrote: the stateless reader
+// of the first then never accepts that participant's handshake replies, its request is resent
+// every second and answered every time, and the pair stays unauthenticated for good, so the run
+// ends "did not become ready". A lock per participant around each received discovery datagram
+// makes those threads take turns, which is all the fix changes. User data keeps its own thread.
+class SerialDiscoveryTransport : public ChainingTransport {
+ public:
+  SerialDiscoveryTransport(const ChainingTransportDescriptor& descriptor, int domain)
+      : ChainingTransport(descriptor), domain_(domain) {}
+
+  bool send(eprosima::fastrtps::rtps::SenderResource* low_sender_resource,
+            const eprosima::fastrtps::rtps::octet* buffer, uint32_t size,
+            eprosima::fastrtps::rtps::LocatorsIterator* begin,
+            eprosima::fastrtps::rtps::LocatorsIterator* end,
+            const std::chrono::steady_clock::time_point& timeout) override {
+    return low_sender_resource->send(buffer, size, begin, end, timeout);
+  }
+
+  TransportDescriptorInterface* get_configuration() override {
+    return low_level_transport_->get_configuration();
+  }
+
+  void receive(TransportReceiverInterface* next_receiver,
+               const eprosima::fastrtps::rtps::octet* buffer, uint32_t size,
+               const eprosima::fastrtps::rtps::Locator_t& local,
+               const eprosima::fastrtps::rtps::Locator_t& remote) override {
+    if (is_user_data_port(local.port)) {
+      next_receiver->OnDataReceived(buffer, size, local, remote);
+      return;
+    }
+    std::lock_guard lock(discovery_);
+    next_receiver->OnDataReceived(buffer, size, local, remote);
+  }
+
+ private:
+  // The RTPS well-known ports (RTPS 2.2 section 9.6.1.1, Fast DDS's defaults): from PB + DG *
+  // domain with PB 7400, DG 250, the metatraffic multicast port is at offset 0 and participant i's
+  // metatraffic unicast port at 10 + 2 i, its user data ports at 1 (multicast) and 11 + 2 i.
+  bool is_user_data_port(std::uint32_t port) const {
+    const std::uint32_t base = 7400 + 250 * static_cast<std::uint32_t>(domain_);
+    return port > base && (port - base) % 2 == 1;
+  }
+
+  int domain_;
+  std::mutex discovery_;
+};
+
+struct SerialDiscoveryDescriptor : ChainingTransportDescriptor {
+  SerialDiscoveryDescriptor(std::shared_ptr<TransportDescriptorInterface> low_level, int domain)
+      : ChainingTransportDescriptor(std::move(low_level)), domain(domain) {}
+  TransportInterface* create_transport() const override {
+    return new SerialDiscoveryTransport(*this, domain);
+  }
+  int domain;
+};
+
+}  // namespace
+
+void serialize_discovery_traffic(eprosima::fastdds::dds::DomainParticipantQos& qos, int domain) {
+  for (auto& transport : qos.transport().user_transports)
+    transport = std::make_shared<SerialDiscoveryDescriptor>(transport, domain);
 }
 
 void verify_participant_security(eprosima::fastdds::dds::DomainParticipant& participant,

@@ -80,6 +80,13 @@ std::optional<std::filesystem::path> security_dir_from_environment();
 /// memory is not used by secure participants: docs/security.md says why).
 void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const SecurityFiles& files);
 
+/// Wraps each user transport of `qos` (a participant on DDS domain `domain`) so that the
+/// participant handles its discovery traffic (metatraffic) on one thread at a time: Fast DDS 2.9.1
+/// can leave a pair of secure participants unauthenticated for ever when two of its receive
+/// threads discover participants at once (security.cpp says how). For secure participants, after
+/// every other transport choice.
+void serialize_discovery_traffic(eprosima::fastdds::dds::DomainParticipantQos& qos, int domain);
+
 /// Checks on a participant created with apply_security that the plugins are really active:
 /// authentication derived its GUID from the certificate's subject (DDS-Security 9.3.3), and access
 /// control refuses a writer on a topic no permission grants. Throws SecurityError otherwise.

@@ -17,8 +17,11 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
+#include <thread>
 
 #include "common/dds/node_support.hpp"
+#include "common/dds/participant.hpp"
 #include "common/dds/security.hpp"
 #include "idl/ActuatorCommandsPubSubTypes.h"
 #include "idl/TruthFramesPubSubTypes.h"
@@ -31,6 +34,12 @@ using namespace eprosima::fastdds::dds;
 
 constexpr int kDomain = 17;  // no other test uses it
 const char kHost[] = "local";
+// Secure participants authenticate each other pairwise before they match: a run's start-up
+// waits a whole second for every handshake request Fast DDS has to resend (docs/security.md), about
+// 1 s for the four processes on an idle 2-core machine against 0.13 s without security, and the
+// intruders' refused handshakes compete for the same cores. Under `ctest -j2` the default 4 s
+// ready timeout leaves too little margin, and start-up time is not what these tests are about.
+const char kSecureReadyTimeout[] = "timeouts.ready_s=30";
 
 // Runs `openssl ARGS...` in `dir`; throws with its output when it fails.
 void openssl(const fs::path& dir, std::vector<std::string> args) {
@@ -211,6 +220,7 @@ class SecureRun : public ::testing::Test {
             "--out",    out.string(),
             "--mode",   "processes",
             "--set",    "duration_s=2",
+            "--set",    kSecureReadyTimeout,
             "--pace",   "1",
             "--domain", std::to_string(kDomain),
             "--secure", secure_dir().string()};
@@ -264,7 +274,7 @@ TEST_F(SecureRun, CompletesWithTheTraceOfAPlainRun) {
       run_scenario(scenario_path("citation_3211"), *root_ / "citation_plain", in_process).exit_code,
       0);
   std::vector<std::string> secure = in_process;
-  secure.insert(secure.end(), {"--secure", secure_dir().string()});
+  secure.insert(secure.end(), {"--secure", secure_dir().string(), "--set", kSecureReadyTimeout});
   const Completed run = run_scenario(scenario_path("citation_3211"), *root_ / "citation", secure);
   ASSERT_EQ(run.exit_code, 0) << run.standard_output << run.standard_error;
   EXPECT_TRUE(read_text(*root_ / "citation" / "trace.csv") ==
@@ -360,7 +370,7 @@ TEST_F(SecureRun, KeepsOutAParticipantWithAMisspelledSecurityProperty) {
 fs::path write_batch(const fs::path& dir) {
   const fs::path file = dir / "batch.yaml";
   std::ofstream(file) << "base: " << scenario_path("linear_siso") << "\n"
-                      << "set: { duration_s: 1 }\n"
+                      << "set: { duration_s: 1, timeouts.ready_s: 30 }\n"
                       << "sweep: { controller.K_x: [5, 7] }\n";
   return file;
 }
@@ -456,6 +466,54 @@ TEST_F(SecureRun, TheParticipantCheckRefusesAParticipantWithoutAccessControl) {
   }
   const std::string error = participant_check_error(d, qos);
   EXPECT_NE(error.find("not under access control"), std::string::npos) << error;
+}
+
+// Secure participants created at once in one process, four plants and four sensors, each pair
+// authenticating while the others announce themselves: every sensors' truth reader must match
+// every plant's truth writer. Each participant discovers the others on two threads at once
+// (multicast announcements, and unicast ones with the handshakes), which Fast DDS 2.9.1 does not
+// make safe (serialize_discovery_traffic, common/dds/security.cpp): without that lock, 3 of 6
+// rounds left a pair unmatched for good. A stuck pair never matches, so the bound (30 s; a round
+// took 1.5 to 5 s at load averages of 20 to 25) only decides how long a failure takes to show.
+TEST_F(SecureRun, SecureParticipantsCreatedAtOnceAllAuthenticateAndMatch) {
+  constexpr int kPerRole = 4;
+  setenv(dds::kSecurityDirVariable, secure_dir().c_str(), 1);
+  for (int round = 0; round < 3; ++round) {
+    std::vector<std::unique_ptr<dds::Participant>> participants(2 * kPerRole);
+    std::vector<std::thread> creators;
+    for (int i = 0; i < 2 * kPerRole; ++i) {
+      creators.emplace_back([&participants, i] {
+        dds::ParticipantOptions options;
+        options.domain = kDomain;
+        options.name = i < kPerRole ? "plant" : "sensors";
+        participants[i] = std::make_unique<dds::Participant>(options, "indisim-pairs");
+      });
+    }
+    for (auto& creator : creators) creator.join();
+    std::vector<DataWriter*> writers;
+    std::vector<DataReader*> readers;
+    for (int i = 0; i < 2 * kPerRole; ++i) {
+      Topic* topic = participants[i]->topic<TruthFramesPubSubType>();
+      if (i < kPerRole)
+        writers.push_back(participants[i]->create_writer(topic, "control"));
+      else
+        readers.push_back(participants[i]->create_reader(topic, "control", nullptr));
+    }
+    auto unmatched = [&] {
+      int missing = 0;
+      for (DataWriter* writer : writers) {
+        PublicationMatchedStatus status;
+        writer->get_publication_matched_status(status);
+        missing += kPerRole - status.current_count;
+      }
+      return missing;
+    };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (unmatched() > 0 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_EQ(unmatched(), 0) << "round " << round;
+  }
+  unsetenv(dds::kSecurityDirVariable);
 }
 
 // The 8 bytes of `value` as CDR (little endian on this host) carries it in a sample.
