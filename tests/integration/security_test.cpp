@@ -523,15 +523,20 @@ std::string bytes_of(double value) {
   return out;
 }
 
-// A capture of the loopback interface (tcpdump, all UDP) while a secure run goes on holds the
-// participants' announcements, which DDS-Security leaves in clear (so the capture saw the run: it
-// carries the plant certificate's subject), but none of the state and command values of the first
-// 20 steps that trace.csv shows the run computed: they crossed the loopback encrypted.
+// A capture of the loopback interface while a secure run goes on holds the participants'
+// announcements, which DDS-Security leaves in clear (so the capture saw the run: it carries the
+// plant certificate's subject), but none of the state and command values of the first 20 steps
+// that trace.csv shows the run computed: they crossed the loopback encrypted. tcpdump captures the
+// UDP ports of the test's domain only (from 7400 + 250 domain, 250 of them: RTPS 2.2 section
+// 9.6.1.1), so a plain run of the same scenario elsewhere on the machine, with the same values,
+// does not count.
 TEST_F(SecureRun, LoopbackCaptureHoldsNoSampleValue) {
   const fs::path dir = *root_ / "capture";
   fs::create_directories(dir);
   const pid_t tcpdump = spawn_logged(
-      {"/usr/bin/tcpdump", "-i", "lo", "-U", "-n", "-w", (dir / "lo.pcap").string(), "udp"},
+      {"/usr/bin/tcpdump", "-i", "lo", "-U", "-n", "-w", (dir / "lo.pcap").string(), "udp",
+       "portrange",
+       std::to_string(7400 + 250 * kDomain) + "-" + std::to_string(7649 + 250 * kDomain)},
       dir / "tcpdump.out", dir / "tcpdump.err");
   bool listening = false;
   for (int i = 0; i < 500 && !listening; ++i) {
