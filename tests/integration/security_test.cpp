@@ -552,7 +552,7 @@ TEST_F(SecureRun, LoopbackCaptureHoldsNoSampleValue) {
   const Completed run = secure_run(dir / "run");
   kill(tcpdump, SIGINT);
   waitpid(tcpdump, nullptr, 0);
-  ASSERT_EQ(run.exit_code, 0) << run.standard_error;
+  ASSERT_EQ(run.exit_code, 0) << run.standard_output << run.standard_error;
   const std::string capture = read_text(dir / "lo.pcap");
   EXPECT_NE(capture.find("CN=plant.local,O=indisim"), std::string::npos);
   const Trace trace = read_trace(dir / "run" / "trace.csv");
