@@ -100,7 +100,7 @@ class LinkedOrchestrator final : public LaneRuns {
     sample.text_hash(order.text_hash);
     sample.trace_file(order.trace_file.string());
     order_writer_.write(sample);
-    active_.emplace(key.run, Active{sample, order.seed, order.trace_file});
+    active_.emplace(key.run, Active{sample, order.seed, order.trace_file, order.scenario});
   }
   void abandon(const dds::RunKey& key, const std::string& reason) override {
     const auto found = active_.find(key.run);
@@ -112,6 +112,15 @@ class LinkedOrchestrator final : public LaneRuns {
     result.reason = reason;
     result.run_id = found->second.order.run_id();
     result.seed = found->second.seed;
+    // Its scenario's name and warnings, as the lane's orchestrator gave them, resolved again
+    // from the batch file: summary.json says what ran, as a process lane's does.
+    try {
+      const auto scenario = found->second.scenario();
+      result.scenario = scenario->name();
+      result.warnings = scenario->warnings;
+    } catch (const config::ConfigError&) {
+      // The files changed since validation: the batch's next submission stops it with the reason.
+    }
     if (!found->second.trace_file.empty()) {
       std::error_code ignored;
       std::filesystem::remove(temporary_path_of(found->second.trace_file), ignored);
@@ -172,6 +181,7 @@ class LinkedOrchestrator final : public LaneRuns {
     LaneOrder order;
     std::uint64_t seed = 0;
     std::filesystem::path trace_file;
+    std::function<std::shared_ptr<const scenario::Scenario>()> scenario;  // RunOrder::scenario
   };
   std::uint32_t session_;
   dds::Dispatcher dispatcher_{dds::Dispatcher::Mode::inline_in_listener};

@@ -172,13 +172,12 @@ TEST(Batch, FullDiskStopsTheBatchAndResumeCompletesItOnceSpaceIsBack) {
 
 // Runs a batch of 5 x `samples` runs of `duration_s` (2000 steps for 20 s) on one lane with
 // `runs_per_lane` and `lane_mode`, sends `signal` (SIGKILL unless said) to the lane's `victim`
-// child
-// (`plant` of a processes lane, the whole `lane` of an in-process one) while a run is in flight
-// once `rows_before` rows are stored, and returns the rows of the finished batch (exit 0), checking
-// that each failed run's reason holds `reason` (default: the victim's death) and names the lane,
-// and, in a processes lane, that it kept its trace (an in-process lane's orchestrator, which writes
-// the trace under a temporary name until the run ends, went with its process: the batch removes
-// that file).
+// child (`plant` of a processes lane, the whole `lane` of an in-process one) while a run is in
+// flight once `rows_before` rows are stored, and returns the rows of the finished batch (exit 0),
+// checking that each failed run's reason holds `reason` (default: the victim's death) and names
+// the lane, that its summary.json names the scenario, and, in a processes lane, that it kept its
+// trace (an in-process lane's orchestrator, which writes the trace under a temporary name until
+// the run ends, went with its process: the batch removes that file).
 std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
                                               const std::string& runs_per_lane,
                                               std::size_t rows_before, const std::string& lane_mode,
@@ -219,7 +218,8 @@ std::map<std::string, Row> rows_after_killing(const TempDir& dir, int samples,
     } else {
       EXPECT_FALSE(fs::exists(temporary_path_of(trace))) << "no partial trace is left";
     }
-    EXPECT_TRUE(fs::exists(out / "traces" / run_id / "summary.json"));
+    const std::string summary = read_text(out / "traces" / run_id / "summary.json");
+    EXPECT_NE(summary.find("\"scenario\": \"linear_siso\""), std::string::npos) << summary;
   }
   return rows;
 }
