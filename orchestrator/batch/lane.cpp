@@ -100,7 +100,7 @@ class LinkedOrchestrator final : public LaneRuns {
     sample.text_hash(order.text_hash);
     sample.trace_file(order.trace_file.string());
     order_writer_.write(sample);
-    active_.emplace(key.run, Active{sample, order.seed, order.trace_file, order.scenario});
+    active_.emplace(key.run, Active{sample, order});
   }
   void abandon(const dds::RunKey& key, const std::string& reason) override {
     const auto found = active_.find(key.run);
@@ -110,20 +110,21 @@ class LinkedOrchestrator final : public LaneRuns {
     orchestrator::RunResult result;
     result.status = orchestrator::RunStatus::failed;
     result.reason = reason;
-    result.run_id = found->second.order.run_id();
-    result.seed = found->second.seed;
+    const RunOrder& order = found->second.order;
+    result.run_id = found->second.sample.run_id();
+    result.seed = order.seed;
     // Its scenario's name and warnings, as the lane's orchestrator gave them, resolved again
     // from the batch file: summary.json says what ran, as a process lane's does.
     try {
-      const auto scenario = found->second.scenario();
+      const auto scenario = order.scenario();
       result.scenario = scenario->name();
       result.warnings = scenario->warnings;
     } catch (const config::ConfigError&) {
       // The files changed since validation: the batch's next submission stops it with the reason.
     }
-    if (!found->second.trace_file.empty()) {
+    if (!order.trace_file.empty()) {
       std::error_code ignored;
-      std::filesystem::remove(temporary_path_of(found->second.trace_file), ignored);
+      std::filesystem::remove(temporary_path_of(order.trace_file), ignored);
     }
     std::string summary = result.to_json();
     abandoned_.push_back(EndedRun{key.run, std::move(result), std::move(summary)});
@@ -142,7 +143,7 @@ class LinkedOrchestrator final : public LaneRuns {
       if (!result.configuration_error().empty()) {
         throw config::ConfigError(result.configuration_key(), result.configuration_error());
       }
-      order_writer_.forget(found->second.order);
+      order_writer_.forget(found->second.sample);
       active_.erase(found);
       ended.push_back(EndedRun{result.run(), row_result_of(result), result.summary_json()});
     }
@@ -178,10 +179,8 @@ class LinkedOrchestrator final : public LaneRuns {
 
  private:
   struct Active {
-    LaneOrder order;
-    std::uint64_t seed = 0;
-    std::filesystem::path trace_file;
-    std::function<std::shared_ptr<const scenario::Scenario>()> scenario;  // RunOrder::scenario
+    LaneOrder sample;  // as written, for Writer::forget
+    RunOrder order;
   };
   std::uint32_t session_;
   dds::Dispatcher dispatcher_{dds::Dispatcher::Mode::inline_in_listener};
